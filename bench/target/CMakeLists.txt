@@ -1,0 +1,1 @@
+# target benchmarks: see README.md

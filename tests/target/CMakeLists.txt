@@ -1,0 +1,1 @@
+# board-side tests: see README.md
