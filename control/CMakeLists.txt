@@ -1,1 +1,1 @@
-# control: see README.md
+add_subdirectory(bdot)

@@ -1,1 +1,1 @@
-# host_sim: see README.md
+add_subdirectory(truth)

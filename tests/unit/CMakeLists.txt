@@ -1,2 +1,10 @@
-# One folder per layer; each folder's CMakeLists declares its tests with adcs_unit_test().
+# One folder per module; each folder's CMakeLists declares its tests with adcs_unit_test().
 add_subdirectory(common)
+add_subdirectory(time)
+add_subdirectory(frames)
+add_subdirectory(sun)
+add_subdirectory(sgp4)
+add_subdirectory(igrf)
+add_subdirectory(can_protocol)
+add_subdirectory(bdot)
+add_subdirectory(host_sim)

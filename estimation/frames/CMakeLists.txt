@@ -1,0 +1,1 @@
+# estimation/frames — filled by its module (see estimation/README.md)

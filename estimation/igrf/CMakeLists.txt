@@ -1,0 +1,1 @@
+# estimation/igrf — filled by its module (see estimation/README.md)

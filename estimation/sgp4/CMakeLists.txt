@@ -1,0 +1,1 @@
+# estimation/sgp4 — filled by its module (see estimation/README.md)

@@ -1,0 +1,1 @@
+# estimation/sun — filled by its module (see estimation/README.md)

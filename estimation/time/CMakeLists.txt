@@ -1,0 +1,1 @@
+# estimation/time — filled by its module (see estimation/README.md)

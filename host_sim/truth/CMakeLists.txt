@@ -1,0 +1,1 @@
+# host_sim/truth
