@@ -1,1 +1,23 @@
-# firmware: see README.md
+# Firmware composition: scheduler, board applications, self-tests; on the boards also the
+# images (adcs1.elf / adcs2.elf) with the mechanical flight-rule checks.
+adcs_flight_library(adcs_fw_common
+  common/scheduler.hpp common/board_app.cpp common/selftest.cpp common/selftest_core.cpp
+  common/qemu_boot.cpp)
+target_link_libraries(adcs_fw_common PUBLIC adcs_common adcs_hal)
+
+adcs_flight_library(adcs_fw_selftest_float common/selftest_float.cpp)
+target_link_libraries(adcs_fw_selftest_float PUBLIC adcs_fw_common)
+
+adcs_flight_library(adcs_fw_adcs1 adcs1/adcs1_app.cpp)
+target_link_libraries(adcs_fw_adcs1 PUBLIC adcs_fw_common)
+adcs_flight_library(adcs_fw_adcs2 adcs2/adcs2_app.cpp)
+target_link_libraries(adcs_fw_adcs2 PUBLIC adcs_fw_common)
+
+if(NOT ADCS_BOARD STREQUAL "host")
+  include(AdcsImage)
+  if(ADCS_BOARD STREQUAL "adcs1")
+    adcs_board_image(adcs1 SOURCES adcs1/main_cortexm.cpp LIBS adcs_fw_adcs1)
+  else()
+    adcs_board_image(adcs2 SOURCES adcs2/main_cortexm.cpp LIBS adcs_fw_adcs2 adcs_fw_selftest_float)
+  endif()
+endif()

@@ -1,0 +1,8 @@
+/* ADCS1 on QEMU microbit (nRF51822): 256 KB flash, 16 KB RAM. */
+MEMORY
+{
+  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 256K
+  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 16K
+}
+__stack_size = 2K;
+INCLUDE cortexm-common.ld
