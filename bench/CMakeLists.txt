@@ -1,1 +1,5 @@
-# bench: see README.md
+# Host benchmarks (Google Benchmark). Target instruction counts: bench/target (board builds).
+find_package(benchmark REQUIRED)
+add_executable(adcs_bench_host host/bench_core_math.cpp)
+adcs_host_flags(adcs_bench_host)
+target_link_libraries(adcs_bench_host PRIVATE adcs_common benchmark::benchmark)

@@ -22,6 +22,10 @@ void systick_start() {
   kSysTick->cvr = 0U;
   g_wraps = 0U;
   kSysTick->csr = kEnable | kTickInt | kClkSource;
+  // Writing CVR clears it to 0; the first tick reloads it without a wrap interrupt. Wait for
+  // that reload so the first reading is not one full period off (bounded: a few ticks).
+  for (int i = 0; i < 100000 && kSysTick->cvr == 0U; ++i) {
+  }
 }
 
 void systick_wrapped() { g_wraps = g_wraps + 1U; }
