@@ -1,1 +1,8 @@
-# can_protocol: see README.md
+# CSP v1/v2 over CAN (CFP v1 / CFP2), byte-compatible with libcsp. Flight code: see README.md.
+adcs_flight_library(adcs_can_protocol
+  csp_header.cpp
+  crc32c.cpp
+  cfp_encode.cpp
+  reassembler.cpp
+)
+target_link_libraries(adcs_can_protocol PUBLIC adcs_common adcs_hal)

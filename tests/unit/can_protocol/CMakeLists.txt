@@ -1,1 +1,3 @@
-# tests for can_protocol
+adcs_unit_test(can_protocol_test
+  SOURCES header_test.cpp crc32c_test.cpp cfp_layout_test.cpp reassembly_test.cpp
+  LIBS adcs_can_protocol)
