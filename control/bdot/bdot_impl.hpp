@@ -1,0 +1,178 @@
+// Member definitions of Bdot<S>; included only by bdot_float.cpp and bdot_fixed.cpp, which
+// instantiate it explicitly (so the ADCS1 image links only the fixed-point one).
+#pragma once
+#include "control/bdot/bdot.hpp"
+
+namespace adcs::control::bdot {
+
+template <class S>
+Status Bdot<S>::configure(const BdotConfig<S>& c) {
+  configured_ = false;
+  // Constants as constexpr locals: evaluated at compile time, no double at run time on ADCS1.
+  static constexpr Gain kGainLimit = N::template from<Gain>(16.0);
+  static constexpr Field kFieldLimit = N::template from<Field>(256.0);
+  static constexpr Coef kOne = N::template from<Coef>(1.0);
+  static constexpr Sq kOneSq = N::template from<Sq>(1.0);
+  const Real zero{};
+  const bool ok_rates = c.ts_s > zero && c.wc_rad_s > zero;
+  const bool ok_window = c.outlier_window >= 3 && c.outlier_window <= kMaxWindow;
+  const bool ok_gain = c.schedule == GainSchedule::kConstant
+                           ? c.cd >= Gain{}
+                           : (c.k_sched >= Gain{} && c.k_sched < kGainLimit &&
+                              c.b_floor_uT > Field{});
+  bool ok_limits = c.b_abs_max_uT > Field{} && c.b_abs_max_uT <= kFieldLimit;
+  for (int i = 0; i < 3; ++i) {
+    ok_limits = ok_limits && c.m_max_B[i] >= Dipole{};
+  }
+  const bool ok_done = c.done.shift >= 1 && c.done.shift <= 20 && !N::sq_less(c.done.leave_rate2, kOneSq, c.done.enter_rate2);
+  if (!(ok_rates && ok_window && ok_gain && ok_limits && ok_done)) {
+    return Status::InvalidArgument;
+  }
+  cfg_ = c;
+  a_ = N::exp_neg(N::template mul<Real>(c.wc_rad_s, c.ts_s));
+  if (c.svf_unit_dc) {
+    b_ = N::template div<Real>(kOne - a_, c.ts_s);
+  } else {
+    b_ = c.wc_rad_s;
+  }
+  svf_.set_coefficients(a_, b_);
+  outlier_.configure(c.outlier_window, c.outlier_threshold_uT);
+  det_.configure(c.done);
+  b2_floor_ = N::norm2(Vec3T<Field>{c.b_floor_uT, Field{}, Field{}});
+  b2_norm_min_ = N::norm2(Vec3T<Field>{c.b_norm_min_uT, Field{}, Field{}});
+  configured_ = true;
+  reset();
+  return Status::Ok;
+}
+
+template <class S>
+void Bdot<S>::reset() {
+  svf_.reset();
+  outlier_.reset();
+  det_.reset();
+  same_run_ = 0;
+  have_accepted_ = false;
+  t_accepted_ = 0;
+  bad_run_ = 0;
+  m_last_ = {};
+  last_raw_ = {};
+}
+
+template <class S>
+SampleVerdict Bdot<S>::check(const MagSample<S>& s, TimeUs t) {
+  if (!s.valid) {
+    ++faults_.missing;
+    return SampleVerdict::kMissing;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!N::finite(s.b_B_uT[i]) || N::abs(s.b_B_uT[i]) > cfg_.b_abs_max_uT) {
+      ++faults_.invalid;
+      return SampleVerdict::kInvalid;
+    }
+  }
+  static constexpr Sq kOneSq = N::template from<Sq>(1.0);
+  if (N::sq_less(N::norm2(s.b_B_uT), kOneSq, b2_norm_min_)) {
+    ++faults_.invalid;
+    return SampleVerdict::kInvalid;
+  }
+  if (have_accepted_ && t <= t_accepted_) {
+    ++faults_.out_of_order;
+    return SampleVerdict::kOutOfOrder;
+  }
+  // Stuck: the run counts identical valid samples, including the rejected ones.
+  same_run_ = (same_run_ > 0 && s.b_B_uT == last_raw_) ? static_cast<std::uint16_t>(same_run_ + 1) : 1;
+  last_raw_ = s.b_B_uT;
+  if (cfg_.stuck_samples > 0 && same_run_ >= cfg_.stuck_samples) {
+    same_run_ = cfg_.stuck_samples;  // saturate the run
+    ++faults_.stuck;
+    return SampleVerdict::kStuck;
+  }
+  return SampleVerdict::kAccepted;
+}
+
+template <class S>
+BdotOutput<S> Bdot<S>::reject(SampleVerdict v, TimeUs t) {
+  BdotOutput<S> out{};
+  out.verdict = v;
+  if (bad_run_ < 0xFFFF) {
+    ++bad_run_;
+  }
+  if (bad_run_ > cfg_.hold_steps) {
+    m_last_ = {};
+  }
+  out.m_B = {m_last_, t, false};
+  out.b_dot_B = {svf_.output(), t, false};
+  out.detumbled = {det_.done(), t, false};
+  return out;
+}
+
+template <class S>
+Vec3T<typename Num<S>::Dipole> Bdot<S>::law(const Vec3T<Rate>& b_dot, const Vec3T<Field>& b, Gain& g,
+                                             std::uint8_t& sat) const {
+  g = cfg_.schedule == GainSchedule::kConstant ? cfg_.cd : N::gain_over_b2(cfg_.k_sched, N::norm2(b), b2_floor_);
+  Vec3T<Dipole> m{};
+  sat = 0;
+  for (int i = 0; i < 3; ++i) {
+    Dipole mi = -N::template mul<Dipole>(g, b_dot[i]);
+    if (cfg_.pm_term == PmTerm::kCompensate) {
+      mi = mi - cfg_.m_pm_B[i];
+    }
+    const Dipole lim = cfg_.m_max_B[i];
+    if (mi > lim) {
+      mi = lim;
+      sat |= static_cast<std::uint8_t>(1U << i);
+    } else if (mi < -lim) {
+      mi = -lim;
+      sat |= static_cast<std::uint8_t>(1U << i);
+    }
+    m[i] = mi;
+  }
+  return m;
+}
+
+template <class S>
+BdotOutput<S> Bdot<S>::step(const MagSample<S>& s, TimeUs t) {
+  if (!configured_) {
+    BdotOutput<S> out{};
+    out.m_B.t_us = t;
+    return out;
+  }
+  const SampleVerdict v = check(s, t);
+  if (v != SampleVerdict::kAccepted) {
+    return reject(v, t);
+  }
+  bad_run_ = 0;
+  if (have_accepted_ && t - t_accepted_ > cfg_.gap_us) {
+    ++faults_.gaps;
+    svf_.reset();
+    outlier_.reset();
+  }
+  have_accepted_ = true;
+  t_accepted_ = t;
+
+  BdotOutput<S> out{};
+  const typename OutlierFilter<S>::Result r = outlier_.apply(s.b_B_uT);
+  for (int i = 0; i < 3; ++i) {
+    faults_.outliers += (r.replaced >> i) & 1U;
+    faults_.reseeds += (r.reseeded >> i) & 1U;
+  }
+  const bool seeding = !svf_.primed();
+  const Vec3T<Rate> b_dot = svf_.step(r.x);
+  if (seeding) {
+    m_last_ = {};
+    out.verdict = SampleVerdict::kSeeded;
+    out.m_B = {m_last_, t, false};
+    out.b_dot_B = {b_dot, t, false};
+    out.detumbled = {det_.done(), t, false};
+    return out;
+  }
+  const bool done = det_.update(b_dot, r.x);
+  m_last_ = law(b_dot, r.x, out.gain, out.saturated_axes);
+  out.verdict = r.replaced != 0 ? SampleVerdict::kReplaced : SampleVerdict::kAccepted;
+  out.m_B = {m_last_, t, true};
+  out.b_dot_B = {b_dot, t, true};
+  out.detumbled = {done, t, true};
+  return out;
+}
+
+}  // namespace adcs::control::bdot

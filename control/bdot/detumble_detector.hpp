@@ -1,0 +1,81 @@
+// Detumble-done detection without a gyro (ADCS1). For a field that is fixed in inertial space
+// Ḃ_B = B_B × ω_BN_B, so |Ḃ|/|B| = |ω⊥| (rate component perpendicular to B); the orbital
+// motion adds the field's own rotation, about 2n = 0.12 deg/s in a polar orbit (seed §7.2).
+// The rate component along B is invisible at one instant but becomes visible as the field
+// direction turns in the body, hence a long low-pass.
+//
+// Division-free: the mean squares LP(|Ḃ|²) and LP(|B|²) are low-passed separately (EMA with
+// coefficient 2^-shift) and compared as LP(|Ḃ|²) < ω_thr² · LP(|B|²). Hysteresis: "done" is
+// entered below ω_enter and left above ω_leave > ω_enter, after min_samples of history.
+#pragma once
+#include <cstdint>
+
+#include "control/bdot/num.hpp"
+#include "control/bdot/vec3.hpp"
+
+namespace adcs::control::bdot {
+
+template <class S>
+struct DetectorConfig {
+  using Sq = typename Num<S>::Sq;
+  Sq enter_rate2{};                //!< [rad²/s²] ω_enter², done when below
+  Sq leave_rate2{};                //!< [rad²/s²] ω_leave², not done when above (> enter)
+  std::uint8_t shift = 10;         //!< EMA coefficient 2^-shift (10: τ = 102 s at 10 Hz)
+  std::uint32_t min_samples = 1024;  //!< samples of history before "done" may be declared
+};
+
+template <class S>
+class DetumbleDetector {
+ public:
+  using N = Num<S>;
+  using Sq = typename N::Sq;
+  using Field = typename N::Field;
+  using Rate = typename N::Rate;
+
+  void configure(const DetectorConfig<S>& c) {
+    cfg_ = c;
+    reset();
+  }
+  void reset() {
+    n_ = 0;
+    done_ = false;
+    lp_bdot2_ = Sq{};
+    lp_b2_ = Sq{};
+  }
+
+  /// One accepted sample: filtered field derivative [uT/s] and field [uT]. Returns done().
+  bool update(const Vec3T<Rate>& b_dot_B, const Vec3T<Field>& b_B) {
+    const Sq d2 = N::norm2(b_dot_B);
+    const Sq b2 = N::norm2(b_B);
+    if (n_ == 0) {
+      lp_bdot2_ = d2;
+      lp_b2_ = b2;
+    } else {
+      N::ema(lp_bdot2_, d2, cfg_.shift);
+      N::ema(lp_b2_, b2, cfg_.shift);
+    }
+    if (n_ < cfg_.min_samples) {
+      ++n_;
+      return done_;
+    }
+    if (!done_) {
+      done_ = N::sq_less(lp_bdot2_, cfg_.enter_rate2, lp_b2_);
+    } else {
+      done_ = N::sq_less(lp_bdot2_, cfg_.leave_rate2, lp_b2_);
+    }
+    return done_;
+  }
+
+  bool done() const { return done_; }
+  Sq mean_bdot2() const { return lp_bdot2_; }  //!< [(uT/s)²] low-passed |Ḃ|²
+  Sq mean_b2() const { return lp_b2_; }        //!< [uT²] low-passed |B|²
+
+ private:
+  DetectorConfig<S> cfg_{};
+  Sq lp_bdot2_{};
+  Sq lp_b2_{};
+  std::uint32_t n_ = 0;
+  bool done_ = false;
+};
+
+}  // namespace adcs::control::bdot
