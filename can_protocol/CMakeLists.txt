@@ -4,5 +4,7 @@ adcs_flight_library(adcs_can_protocol
   crc32c.cpp
   cfp_encode.cpp
   reassembler.cpp
+  sha1.cpp
+  hmac.cpp
 )
 target_link_libraries(adcs_can_protocol PUBLIC adcs_common adcs_hal)

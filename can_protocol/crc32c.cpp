@@ -28,7 +28,7 @@ void Crc32c::update(const std::uint8_t* data, std::size_t n) {
 std::uint32_t crc32c(const std::uint8_t* data, std::size_t n) {
   Crc32c c;
   c.update(data, n);
-  return c.final();
+  return c.value();
 }
 
 Status crc32_append(Packet& p) {
@@ -53,7 +53,7 @@ Status crc32_verify(Packet& p, Version v) {
       Crc32c c;
       c.update(hdr, header_size(v));
       c.update(p.data, body);
-      match = c.final() == got;
+      match = c.value() == got;
     }
   }
   if (!match) {

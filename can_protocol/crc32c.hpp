@@ -13,7 +13,7 @@ namespace adcs::csp {
 class Crc32c {
  public:
   void update(const std::uint8_t* data, std::size_t n);
-  std::uint32_t final() const { return state_ ^ 0xFFFFFFFFu; }
+  std::uint32_t value() const { return state_ ^ 0xFFFFFFFFu; }
 
  private:
   std::uint32_t state_ = 0xFFFFFFFFu;

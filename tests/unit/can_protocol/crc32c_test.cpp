@@ -31,7 +31,7 @@ TEST(Crc32c, IncrementalEqualsOneShot) {
   Crc32c c;
   c.update(p.data, 77);
   c.update(p.data + 77, 123);
-  EXPECT_EQ(c.final(), crc32c(p.data, 200));
+  EXPECT_EQ(c.value(), crc32c(p.data, 200));
 }
 
 TEST(Crc32c, AppendIsBigEndianOverPayload) {
