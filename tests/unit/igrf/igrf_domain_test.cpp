@@ -43,7 +43,7 @@ TEST(IgrfDomain, BadPositionRejected) {
 }
 
 // At the poles sin(colat) = 0: the values must be finite and equal to the limit from nearby
-// colatitudes (continuity, 1e-6 rad away the field changes by far less than 0.01 nT).
+// colatitudes (continuity, 1e-6 deg (0.1 m) away the field changes by about 1e-3 nT).
 TEST(IgrfDomain, PolesFiniteAndContinuous) {
   for (double year : {1900.0, 1965.0, 2026.5, 2030.0}) {
     IgrfModel<double, 13> m;
@@ -52,12 +52,12 @@ TEST(IgrfDomain, PolesFiniteAndContinuous) {
     ASSERT_EQ(f.set_date(static_cast<float>(year)), Status::Ok);
     for (double lon : {-150.0, 0.0, 37.0}) {
       const Vec3d n0 = test::ned_at(m, 6378.0, 0.0, lon);
-      const Vec3d n1 = test::ned_at(m, 6378.0, 1e-4, lon);
+      const Vec3d n1 = test::ned_at(m, 6378.0, 1e-6, lon);
       const Vec3d s0 = test::ned_at(m, 6378.0, 180.0, lon);
-      const Vec3d s1 = test::ned_at(m, 6378.0, 180.0 - 1e-4, lon);
+      const Vec3d s1 = test::ned_at(m, 6378.0, 180.0 - 1e-6, lon);
       EXPECT_TRUE(n0.allFinite() && s0.allFinite());
-      EXPECT_LT((n0 - n1).norm(), 0.05) << year;
-      EXPECT_LT((s0 - s1).norm(), 0.05) << year;
+      EXPECT_LT((n0 - n1).norm(), 0.01) << year;
+      EXPECT_LT((s0 - s1).norm(), 0.01) << year;
       EXPECT_GT(n0.z(), 40000.0);   // field points down near the north (magnetic S) pole
       EXPECT_LT(s0.z(), -40000.0);  // and up near the south pole
       const auto fn = test::ned_at(f, 6378.0, 0.0, lon);

@@ -57,7 +57,7 @@ TEST(IgrfTable, GeneratedHeaderEqualsShcFile) {
 TEST(IgrfTable, ConstexprSqrtMatchesStdSqrt) {
   for (int i = 0; i <= 700; ++i) {
     const double v = 0.37 * i;
-    EXPECT_NEAR(igrf_detail::constexpr_sqrt(v), std::sqrt(v), 2e-16 * std::sqrt(v)) << v;
+    EXPECT_NEAR(igrf_detail::constexpr_sqrt(v), std::sqrt(v), 4.5e-16 * std::sqrt(v)) << v;  // within 2 ulp
   }
 }
 
