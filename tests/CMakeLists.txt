@@ -14,3 +14,5 @@ function(adcs_unit_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(qemu)
+add_subdirectory(lint)

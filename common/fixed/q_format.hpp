@@ -54,7 +54,7 @@ class Q {
 
   static constexpr Q from_raw(std::int32_t raw) { return Q(raw); }
   static constexpr Q from_int(std::int32_t v) { return Q(sat(std::int64_t{v} * (std::int64_t{1} << F))); }
-  /// num/den rounded to nearest (den != 0).
+  /// num/den rounded to nearest; den == 0 saturates toward the sign of num (and counts).
   static constexpr Q from_ratio(std::int64_t num, std::int64_t den) {
     return Q(sat(div_round(num * (std::int64_t{1} << F), den)));
   }
@@ -130,6 +130,9 @@ class Q {
     const bool neg = (num < 0) != (den < 0);
     const std::int64_t an = num < 0 ? -num : num;
     const std::int64_t ad = den < 0 ? -den : den;
+    if (ad == 0) {  // x/0 saturates toward the sign of x (sat() counts it)
+      return num < 0 ? std::numeric_limits<std::int64_t>::min() : std::numeric_limits<std::int64_t>::max();
+    }
     const std::int64_t q = (an + ad / 2) / ad;
     return neg ? -q : q;
   }

@@ -1,15 +1,12 @@
 #include "firmware/common/qemu_boot.hpp"
 
+#include <cstring>
+
 namespace adcs::fw {
 namespace {
 
 bool starts_with(const char* s, const char* prefix) {
-  for (int i = 0; i < 64 && prefix[i] != '\0'; ++i) {
-    if (s[i] != prefix[i]) {
-      return false;
-    }
-  }
-  return true;
+  return std::strncmp(s, prefix, std::strlen(prefix)) == 0;
 }
 
 const char* skip_word(const char* s) {

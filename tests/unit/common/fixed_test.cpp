@@ -62,7 +62,8 @@ TEST(Fixed, SaturatesInsteadOfWrapping) {
   EXPECT_EQ(Q16::from_int(-1) / Q16::from_raw(0), Q16::min());
   EXPECT_EQ(Q16::from_int(30000) / Q16::from_ratio(1, 1000), Q16::max());
   EXPECT_EQ(Q16::max() * 2, Q16::max());
-  EXPECT_EQ(adcs::fixed::saturation_count() - before, 10U);
+  EXPECT_EQ(Q16::from_ratio(-3, 0), Q16::min());
+  EXPECT_EQ(adcs::fixed::saturation_count() - before, 11U);
 }
 
 TEST(Fixed, FormatConversionRoundsAndSaturates) {
