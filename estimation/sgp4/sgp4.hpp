@@ -67,10 +67,15 @@ class Sgp4 {
   struct Elements {  // TLE mean elements in SGP4 units (rad, rad/min)
     double ecco, inclo, nodeo, argpo, mo, no_kozai, bstar;
   };
+  struct MeanState {  // mean elements at t after secular gravity and drag
+    double am, nm, em, mm, argpm, nodem;
+  };
   Sgp4Error init_geometry(const Elements& el);
   void init_drag(const Elements& el);
   void init_secular_rates();
   void init_higher_order_drag();
+  Sgp4Error secular(double t, MeanState& m) const;
+  Sgp4Error periodics(const MeanState& m, math::Vec3d& r_km, math::Vec3d& v_km_s) const;
 
   bool initialised_ = false;
   bool isimp_ = false;  //!< perigee < 220 km: simplified drag (no d2..d4, t3..t5 terms)

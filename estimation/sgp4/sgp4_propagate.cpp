@@ -14,11 +14,6 @@ constexpr double kJ2 = wgs72::kJ2;
 constexpr int kKeplerMaxIter = 10;  // Vallado 2006: bounded iteration
 constexpr double kKeplerTol = 1.0e-12;
 
-// Mean elements after secular gravity and drag at time t [min].
-struct MeanState {
-  double am, nm, em, mm, argpm, nodem;
-};
-
 }  // namespace
 
 const char* to_string(Sgp4Error e) {
@@ -62,13 +57,19 @@ Sgp4Error Sgp4::propagate_jd(double jd_day, double jd_fraction, math::Vec3d& r_k
 
 Sgp4Error Sgp4::propagate(double t, math::Vec3d& r_km, math::Vec3d& v_km_s) const {
   if (!initialised_) return Sgp4Error::NotInitialised;
+  MeanState m{};
+  const Sgp4Error e = secular(t, m);
+  if (e != Sgp4Error::None) return e;
+  return periodics(m, r_km, v_km_s);
+}
 
-  // --- secular gravity and atmospheric drag ---
+// Secular gravity (J2, J2^2, J4) and atmospheric drag: mean elements at t [min].
+Sgp4Error Sgp4::secular(double t, MeanState& m) const {
   const double xmdf = mo_ + mdot_ * t;
   const double argpdf = argpo_ + argpdot_ * t;
   const double nodedf = nodeo_ + nodedot_ * t;
   const double t2 = t * t;
-  MeanState m{0.0, no_, ecco_, xmdf, argpdf, nodedf + nodecf_ * t2};
+  m = MeanState{0.0, no_, ecco_, xmdf, argpdf, nodedf + nodecf_ * t2};
   double tempa = 1.0 - cc1_ * t;
   double tempe = bstar_ * cc4_ * t;
   double templ = t2cof_ * t2;
@@ -98,33 +99,37 @@ Sgp4Error Sgp4::propagate(double t, math::Vec3d& r_km, math::Vec3d& v_km_s) cons
   m.argpm = std::fmod(m.argpm, kTwoPi);
   xlm = std::fmod(xlm, kTwoPi);
   m.mm = std::fmod(xlm - m.argpm - m.nodem, kTwoPi);
-  // Near-Earth: no lunar-solar periodics, so ep, xincp, argpp, nodep, mp are the mean ones.
-  const double ep = m.em;
-  if (ep < 0.0 || ep > 1.0) return Sgp4Error::PerturbedEccentricity;
+  // Near-Earth: no lunar-solar periodics, so the perturbed eccentricity is the mean one.
+  if (m.em < 0.0 || m.em > 1.0) return Sgp4Error::PerturbedEccentricity;
+  return Sgp4Error::None;
+}
 
-  // --- long-period periodics (J3) ---
+// Long-period periodics (J3), Kepler's equation, short-period periodics (J2), TEME r/v.
+Sgp4Error Sgp4::periodics(const MeanState& m, math::Vec3d& r_km, math::Vec3d& v_km_s) const {
+  const double ep = m.em;
   const double axnl = ep * std::cos(m.argpm);
   double temp = 1.0 / (m.am * (1.0 - ep * ep));
   const double aynl = ep * std::sin(m.argpm) + temp * aycof_;
   const double xl = m.mm + m.argpm + m.nodem + temp * xlcof_ * axnl;
 
-  // --- Kepler's equation for u = E + omega, bounded Newton iteration ---
+  // Kepler's equation for u = E + omega, bounded Newton iteration.
   const double u = std::fmod(xl - m.nodem, kTwoPi);
   double eo1 = u;
   double tem5 = 9999.9;
-  struct { double sineo1, coseo1; } k{0.0, 0.0};
+  double sineo1 = 0.0;
+  double coseo1 = 0.0;
   for (int ktr = 1; ktr <= kKeplerMaxIter && std::fabs(tem5) >= kKeplerTol; ++ktr) {
-    k.sineo1 = std::sin(eo1);
-    k.coseo1 = std::cos(eo1);
-    tem5 = 1.0 - k.coseo1 * axnl - k.sineo1 * aynl;
-    tem5 = (u - aynl * k.coseo1 + axnl * k.sineo1 - eo1) / tem5;
+    sineo1 = std::sin(eo1);
+    coseo1 = std::cos(eo1);
+    tem5 = 1.0 - coseo1 * axnl - sineo1 * aynl;
+    tem5 = (u - aynl * coseo1 + axnl * sineo1 - eo1) / tem5;
     if (std::fabs(tem5) >= 0.95) tem5 = tem5 > 0.0 ? 0.95 : -0.95;
     eo1 = eo1 + tem5;
   }
 
-  // --- short-period preliminary quantities ---
-  const double ecose = axnl * k.coseo1 + aynl * k.sineo1;
-  const double esine = axnl * k.sineo1 - aynl * k.coseo1;
+  // Short-period preliminary quantities.
+  const double ecose = axnl * coseo1 + aynl * sineo1;
+  const double esine = axnl * sineo1 - aynl * coseo1;
   const double el2 = axnl * axnl + aynl * aynl;
   const double pl = m.am * (1.0 - el2);
   if (pl < 0.0) return Sgp4Error::SemiLatusRectum;
@@ -133,8 +138,8 @@ Sgp4Error Sgp4::propagate(double t, math::Vec3d& r_km, math::Vec3d& v_km_s) cons
   const double rvdotl = std::sqrt(pl) / rl;
   const double betal = std::sqrt(1.0 - el2);
   temp = esine / (1.0 + betal);
-  const double sinu = m.am / rl * (k.sineo1 - aynl - axnl * temp);
-  const double cosu = m.am / rl * (k.coseo1 - axnl + aynl * temp);
+  const double sinu = m.am / rl * (sineo1 - aynl - axnl * temp);
+  const double cosu = m.am / rl * (coseo1 - axnl + aynl * temp);
   double su = std::atan2(sinu, cosu);
   const double sin2u = (cosu + cosu) * sinu;
   const double cos2u = 1.0 - 2.0 * sinu * sinu;
@@ -142,7 +147,7 @@ Sgp4Error Sgp4::propagate(double t, math::Vec3d& r_km, math::Vec3d& v_km_s) cons
   const double temp1 = 0.5 * kJ2 * temp;
   const double temp2 = temp1 * temp;
 
-  // --- short-period periodics (J2) ---
+  // Short-period periodics (J2).
   const double mrt = rl * (1.0 - 1.5 * temp2 * betal * con41_) + 0.5 * temp1 * x1mth2_ * cos2u;
   su = su - 0.25 * temp2 * x7thm1_ * sin2u;
   const double xnode = m.nodem + 1.5 * temp2 * cosio_ * sin2u;
@@ -150,7 +155,7 @@ Sgp4Error Sgp4::propagate(double t, math::Vec3d& r_km, math::Vec3d& v_km_s) cons
   const double mvt = rdotl - m.nm * temp1 * x1mth2_ * sin2u / xke_;
   const double rvdot = rvdotl + m.nm * temp1 * (x1mth2_ * cos2u + 1.5 * con41_) / xke_;
 
-  // --- orientation vectors and TEME position / velocity ---
+  // Orientation vectors and TEME position / velocity.
   const double sinsu = std::sin(su);
   const double cossu = std::cos(su);
   const double snod = std::sin(xnode);
