@@ -123,8 +123,9 @@ def sun_oracle():
         u_mod = p @ u_j2000
         u_teme = teme @ u_j2000
         u_teme_app = teme @ u_app
-        vals = [t1, t2, dist_au * AU_KM] + list(u_j2000) + list(u_mod) + list(u_teme) + list(u_teme_app)
-        rows.append("  {" + ", ".join(fmt(v) for v in vals) + "},")
+        vecs = [u_j2000, u_mod, u_teme, u_teme_app]
+        rows.append("  {%s, %s, %s,\n   " % (fmt(t1), fmt(t2), fmt(dist_au * AU_KM))
+                    + ", ".join("{" + ", ".join(fmt(v) for v in u) + "}" for u in vecs) + "},")
     text = HEADER.format(ver=erfa.__version__)
     text += ("namespace oracle {\n\n"
              "// jd_tt two-part, geocentric distance [km], unit vectors: geometric J2000(ICRS),\n"
