@@ -66,7 +66,8 @@ CoilCommand scale(const Vec3T<typename Num<S>::Dipole>& m_B, const ScalingConfig
 
   cmd.on_per_10k = p.on_per_10k > 10000 ? 10000 : p.on_per_10k;
   cmd.period_us = cfg.period_us;
-  cmd.on_time_us = static_cast<std::uint32_t>((std::uint64_t{cfg.period_us} * cmd.on_per_10k) / 10000U);
+  // period·on/10000 in 32-bit arithmetic (no 64-bit division on the M0), exact.
+  cmd.on_time_us = (cfg.period_us / 10000U) * cmd.on_per_10k + ((cfg.period_us % 10000U) * cmd.on_per_10k) / 10000U;
   const std::uint32_t off = cfg.period_us - cmd.on_time_us;
   const std::uint32_t settle = cfg.discharge_us < off ? cfg.discharge_us : off;
   cmd.measure_start_us = cmd.on_time_us + settle;
