@@ -2,7 +2,7 @@
 adcs_unit_test(igrf_test
   SOURCES igrf_bgs_test.cpp igrf_domain_test.cpp igrf_float_test.cpp igrf_table_test.cpp
           igrf_truncation_test.cpp
-  LIBS adcs_est_igrf)
+  LIBS adcs_est_igrf adcs_est_frames)
 
 # The checked-in generated coefficient header must equal what the generator makes from
 # data/igrf/IGRF14.SHC.

@@ -3,9 +3,11 @@
 // X/Y/Z in nT, printed to 0.01 nT. Tolerance 0.02 nT per component (two print units).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "estimation/igrf/igrf_model.hpp"
+#include "tests/support/verify.hpp"
 #include "tests/unit/igrf/igrf_test_util.hpp"
 
 namespace adcs::est {
@@ -24,6 +26,7 @@ constexpr BgsCheck kBgs[] = {
 };
 
 TEST(IgrfBgs, Degree13DoubleMatchesBgsCheckValues) {
+  double worst = 0.0;
   for (const BgsCheck& c : kBgs) {
     IgrfModel<double, 13> m;
     ASSERT_EQ(m.set_date(c.year), Status::Ok);
@@ -33,7 +36,10 @@ TEST(IgrfBgs, Degree13DoubleMatchesBgsCheckValues) {
     EXPECT_NEAR(b.z(), c.z_nT, 0.02) << "year " << c.year;
     std::printf("BGS %.1f: dX %+.4f dY %+.4f dZ %+.4f nT\n", c.year, b.x() - c.x_nT,
                 b.y() - c.y_nT, b.z() - c.z_nT);
+    worst = std::fmax(worst, (b - math::Vec3d(c.x_nT, c.y_nT, c.z_nT)).cwiseAbs().maxCoeff());
   }
+  adcs::test::report("IGRF.bgs_check_values_deg13_double", worst, "nT", "<= 0.02 nT per component",
+               worst <= 0.02);
 }
 
 // Same points in float degree 13: within 1 nT of BGS (float budget of the onboard build).

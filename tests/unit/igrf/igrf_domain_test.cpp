@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "estimation/frames/geodetic.hpp"
+#include "estimation/frames/ned.hpp"
 #include "estimation/igrf/igrf_model.hpp"
 #include "tests/unit/igrf/igrf_test_util.hpp"
 
@@ -116,6 +118,25 @@ TEST(IgrfDomain, GeodeticConsistentWithEcef) {
   const Vec3d eq_gd = m.field_geodetic_ned_nT(0.0, deg(10.0), 0.0).value();
   const Vec3d eq_gc = m.field_ned_nT(a, deg(90.0), deg(10.0)).value();
   EXPECT_NEAR((eq_gd - eq_gc).norm(), 0.0, 1e-6);
+}
+
+// Cross-check against the frames module (estimation/frames: ecef_from_geodetic, dcm_EL), an
+// implementation written separately from the IGRF module's local WGS-84 helper.
+TEST(IgrfDomain, GeodeticAndEcefAgreeWithFramesModule) {
+  IgrfModel<double, 13> m;
+  ASSERT_EQ(m.set_date(2026.5), Status::Ok);
+  for (double lat_deg : {-72.0, -10.0, 45.0, 88.0}) {
+    for (double lon_deg : {-170.0, 5.0, 120.0}) {
+      const Geodetic<double> g{deg(lat_deg), deg(lon_deg), 630e3};
+      const Vec3d r_E = ecef_from_geodetic(g);
+      const Vec3d b_E = m.field_ecef_nT(r_E).value();
+      const Vec3d b_gd = m.field_geodetic_ned_nT(g.lat, g.lon, g.alt).value();
+      EXPECT_LT((dcm_EL(g.lat, g.lon) * b_gd - b_E).norm(), 1e-6) << lat_deg << " " << lon_deg;
+      const double lat_gc = std::atan2(r_E.z(), std::hypot(r_E.x(), r_E.y()));
+      const Vec3d b_gc = m.field_ned_nT(r_E.norm(), deg(90.0) - lat_gc, g.lon).value();
+      EXPECT_LT((dcm_EL(lat_gc, g.lon) * b_gc - b_E).norm(), 1e-6) << lat_deg << " " << lon_deg;
+    }
+  }
 }
 
 // B = -grad V with V harmonic: div B = 0 and curl B = 0. Central differences of the ECEF

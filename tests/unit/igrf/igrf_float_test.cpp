@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "estimation/igrf/igrf_model.hpp"
+#include "tests/support/verify.hpp"
 #include "tests/unit/igrf/igrf_test_util.hpp"
 
 namespace adcs::est {
@@ -40,6 +41,8 @@ TEST(IgrfFloat, FloatAgreesWithDoubleWithinOneNanotesla) {
   const double w8 = max_float_double_diff<8>();
   std::printf("float vs double max |component| diff: N=13 %.4f nT, N=10 %.4f nT, N=8 %.4f nT\n",
               w13, w10, w8);
+  const double w = std::fmax(w13, std::fmax(w10, w8));
+  adcs::test::report("IGRF.float_vs_double_max", w, "nT", "<= 1 nT per component", w <= 1.0);
   EXPECT_LE(w13, 1.0);
   EXPECT_LE(w10, 1.0);
   EXPECT_LE(w8, 1.0);

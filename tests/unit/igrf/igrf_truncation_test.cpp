@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "estimation/igrf/igrf_model_impl.hpp"
+#include "tests/support/verify.hpp"
 #include "tests/unit/igrf/igrf_test_util.hpp"
 
 namespace adcs::est {
@@ -73,6 +74,7 @@ void print(const char* what, double year, const TruncStats& s) {
 // and the std of the intensity difference within a factor 1.5 of seed Table E.3 for
 // degrees 10, 9, 8, 7 (different IGRF generation and orbit, so not closer than that).
 TEST(IgrfTruncation, Degree8And10AgainstSeedTableE3) {
+  double worst10 = 0.0, worst8 = 0.0;
   for (double year : {2009.88, 2015.0, 2020.0, 2026.5, 2030.0}) {
     const TruncStats s10 = truncation<10>(year);
     const TruncStats s9 = truncation<9>(year);
@@ -84,6 +86,8 @@ TEST(IgrfTruncation, Degree8And10AgainstSeedTableE3) {
     print(" 8", year, s8);
     print(" 7", year, s7);
     print(" 6", year, s6);
+    worst10 = std::fmax(worst10, s10.max_dB);
+    worst8 = std::fmax(worst8, s8.max_dB);
     EXPECT_LT(s10.max_dB, 30.0) << year;
     EXPECT_LT(s8.max_dB, 130.0) << year;
     const double seed_e3[] = {5.34, 12.36, 33.36, 56.16};  // 13-10, 13-9, 13-8, 13-7
@@ -98,6 +102,10 @@ TEST(IgrfTruncation, Degree8And10AgainstSeedTableE3) {
     EXPECT_LT(s8.max_dB, s7.max_dB);
     EXPECT_LT(s7.max_dB, s6.max_dB);
   }
+  adcs::test::report("IGRF.truncation_deg10_max_dB_630km", worst10, "nT", "< 30 nT (docs/IGRF.md)",
+               worst10 < 30.0);
+  adcs::test::report("IGRF.truncation_deg8_max_dB_630km", worst8, "nT", "< 130 nT (docs/IGRF.md)",
+               worst8 < 130.0);
 }
 
 }  // namespace
