@@ -51,6 +51,9 @@ TEST(IgrfBgs, Degree13FloatWithinOneNanotesla) {
     EXPECT_NEAR(b.x(), c.x_nT, 1.0) << "year " << c.year;
     EXPECT_NEAR(b.y(), c.y_nT, 1.0) << "year " << c.year;
     EXPECT_NEAR(b.z(), c.z_nT, 1.0) << "year " << c.year;
+    std::printf("BGS float %.1f: dX %+.4f dY %+.4f dZ %+.4f nT\n", c.year,
+                static_cast<double>(b.x()) - c.x_nT, static_cast<double>(b.y()) - c.y_nT,
+                static_cast<double>(b.z()) - c.z_nT);
   }
 }
 
