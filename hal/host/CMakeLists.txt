@@ -7,3 +7,4 @@ target_link_libraries(adcs_hal_host PUBLIC adcs_hal)
 # The platform's last-resort halt that common/ links (see common/core/board_halt.hpp).
 add_library(adcs_board_halt STATIC board_halt_host.cpp)
 adcs_host_flags(adcs_board_halt)
+add_subdirectory(can)
