@@ -6,5 +6,10 @@ adcs_flight_library(adcs_can_protocol
   reassembler.cpp
   sha1.cpp
   hmac.cpp
+  security.cpp
+  bus_monitor.cpp
+  can_interface.cpp
+  services.cpp
+  router.cpp
 )
 target_link_libraries(adcs_can_protocol PUBLIC adcs_common adcs_hal)
