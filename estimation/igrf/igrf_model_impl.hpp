@@ -3,7 +3,7 @@
 #pragma once
 #include <cmath>
 
-#include "estimation/igrf/geodetic_wgs84.hpp"
+#include "estimation/frames/geodetic.hpp"
 #include "estimation/igrf/igrf_model.hpp"
 
 namespace adcs::est {
@@ -136,13 +136,25 @@ Result<math::Vec3<T>> IgrfModel<T, N>::field_geodetic_ned_nT(T lat_rad, T lon_ra
   if (!std::isfinite(lat_rad) || !std::isfinite(lon_rad) || !std::isfinite(alt_m)) {
     return Status::InvalidArgument;
   }
-  const igrf_detail::GeocentricPoint<T> p = igrf_detail::geodetic_to_geocentric(lat_rad, alt_m);
-  if (!(p.r_m > T(0))) return Status::InvalidArgument;
-  const math::Vec3<T> b = synthesize(static_cast<T>(kIgrfRadius_m) / p.r_m, p.cos_colat,
-                                     p.sin_colat, std::cos(lon_rad), std::sin(lon_rad));
-  // Rotate about east by delta (geodetic north/down from geocentric north/down).
-  return math::Vec3<T>(b.x() * p.cos_delta + b.z() * p.sin_delta, b.y(),
-                       b.z() * p.cos_delta - b.x() * p.sin_delta);
+  // WGS-84 geodetic -> ECEF in the meridian plane of the point (estimation/frames,
+  // Vallado Eq. 3-7 / NIMA TR8350.2 eq. 4-14): x = distance from the spin axis, z = ECEF z.
+  const math::Vec3<T> r_M = ecef_from_geodetic(Geodetic<T>{lat_rad, T(0), alt_m});
+  const T rho = r_M.x();
+  const T z = r_M.z();
+  const T r = std::sqrt(rho * rho + z * z);
+  if (!(r > T(0))) return Status::InvalidArgument;
+  const T cos_colat = z / r;    // = sin(geocentric latitude)
+  const T sin_colat = rho / r;  // = cos(geocentric latitude)
+  const math::Vec3<T> b = synthesize(static_cast<T>(kIgrfRadius_m) / r, cos_colat, sin_colat,
+                                     std::cos(lon_rad), std::sin(lon_rad));
+  // Rotate about east by delta = geodetic - geocentric latitude (geodetic north/down from
+  // geocentric north/down), as BGS igrf_utils does after gg_to_geo.
+  const T sl = std::sin(lat_rad);
+  const T cl = std::cos(lat_rad);
+  const T cos_delta = cl * sin_colat + sl * cos_colat;
+  const T sin_delta = sl * sin_colat - cl * cos_colat;
+  return math::Vec3<T>(b.x() * cos_delta + b.z() * sin_delta, b.y(),
+                       b.z() * cos_delta - b.x() * sin_delta);
 }
 
 }  // namespace adcs::est
