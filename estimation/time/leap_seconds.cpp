@@ -35,8 +35,9 @@ bool has_leap_second(int year, int month, int day, const LeapSecondTable& table)
 }
 
 Result<int> tai_minus_utc_s(const CalendarDate& utc, const LeapSecondTable& table) {
-  if (!ok(validate(utc))) {
-    return Status::InvalidArgument;
+  const Status valid = validate(utc);
+  if (!ok(valid)) {
+    return valid;  // OutOfRange for a field outside its range, as jd_from_calendar()
   }
   if (table.count == 0) {
     return Status::NotReady;

@@ -39,7 +39,8 @@ struct LeapSecondTable {
 /// The built-in table (1972-01-01 .. 2017-01-01, valid through 2027-06-30, see above).
 const LeapSecondTable& default_leap_seconds();
 
-/// TAI − UTC [s] at a UTC instant. OutOfRange before 1972-01-01 or after the validity date;
+/// TAI − UTC [s] at a UTC instant. OutOfRange for invalid fields, before 1972-01-01 or after
+/// the validity date;
 /// InvalidArgument for second >= 60 on a day that does not end with a leap second.
 Result<int> tai_minus_utc_s(const CalendarDate& utc,
                             const LeapSecondTable& table = default_leap_seconds());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "common/math/quaternion.hpp"
 #include "estimation/frames/ecef.hpp"

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "estimation/frames/ecef.hpp"
 #include "estimation/frames/geodetic.hpp"

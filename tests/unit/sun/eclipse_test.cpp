@@ -57,6 +57,26 @@ TEST(Eclipse, HandCases) {
   EXPECT_EQ(illumination_conical<double>(math::Vec3d(100, 0, 0), kSunX).status(), Status::InvalidArgument);
 }
 
+TEST(Eclipse, FloatMatchesDouble) {
+  // The float instantiation (ADCS2 runs float) gives the same state and a close fraction
+  // across a penumbra crossing 7000 km behind the Earth.
+  const math::Vec3f sun_f(static_cast<float>(kAuKm), 0.0f, 0.0f);
+  double worst = 0.0;
+  int penumbra = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double y = 6340.0 + 0.8 * k;  // crosses the penumbra
+    const auto d = illumination_conical<double>(math::Vec3d(-7000.0, y, 0.0), kSunX);
+    const auto f = illumination_conical<float>(math::Vec3f(-7000.0f, static_cast<float>(y), 0.0f), sun_f);
+    ASSERT_TRUE(d.ok() && f.ok());
+    EXPECT_EQ(d.value().state, f.value().state);
+    penumbra += d.value().state == Shadow::Penumbra ? 1 : 0;
+    worst = std::fmax(worst, std::abs(static_cast<double>(f.value().fraction) - d.value().fraction));
+  }
+  EXPECT_GT(penumbra, 50);
+  EXPECT_LT(worst, 0.01);
+  std::printf("float vs double illuminated fraction: max %.2g\n", worst);
+}
+
 TEST(Eclipse, LensAreaLimits) {
   // Half-covered small disc by a huge one whose edge passes through its centre: ~1/2.
   const double a = 0.00465, b = 1.1;
