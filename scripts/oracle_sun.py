@@ -93,14 +93,15 @@ def frames_oracle():
         dpsi, deps = erfa.nut80(t1, t2)
         eps = erfa.obl80(t1, t2)
         eqeq = erfa.eqeq94(t1, t2)
-        rows.append("  {%s, %s, %s, %s, %s, %s, %s, %s, %s,\n   {%s}},"
+        gst = erfa.gst94(u1, u2)  # apparent sidereal time: TOD -> Earth-fixed is R3(gst)
+        rows.append("  {%s, %s, %s, %s, %s, %s, %s, %s, %s, %s,\n   {%s}},"
                     % (fmt(u1), fmt(u2), fmt(t1), fmt(t2), fmt(gmst), fmt(dpsi), fmt(deps), fmt(eps),
-                       fmt(eqeq), ", ".join(fmt(v) for v in p.reshape(9))))
+                       fmt(eqeq), fmt(gst), ", ".join(fmt(v) for v in p.reshape(9))))
     text = HEADER.format(ver=erfa.__version__)
     text += ("namespace oracle {\n\n"
              "// jd_ut1 (= UTC) two-part, jd_tt two-part, gmst82 [rad], nut80 dpsi/deps [rad],\n"
-             "// obl80 [rad], eqeq94 [rad], pmat76 row-major (r_MOD = P * r_J2000).\n"
-             "struct FrameRow { double ut1_1, ut1_2, tt1, tt2, gmst, dpsi, deps, eps, eqeq; double p[9]; };\n"
+             "// obl80 [rad], eqeq94 [rad], gst94 [rad], pmat76 row-major (r_MOD = P * r_J2000).\n"
+             "struct FrameRow { double ut1_1, ut1_2, tt1, tt2, gmst, dpsi, deps, eps, eqeq, gst; double p[9]; };\n"
              "inline constexpr FrameRow kFrameRows[] = {\n" + "\n".join(rows) + "\n};\n\n}  // namespace oracle\n")
     write("tests/unit/frames/frames_oracle_data.hpp", text)
 

@@ -88,6 +88,22 @@ TEST(Erfa, TemeFromJ2000) {
   std::printf("dcm_NJ vs erfa chain: max %.3f arcsec\n", worst / kArcsec);
 }
 
+TEST(Erfa, TemeToEarthFixedMatchesApparentSiderealTime) {
+  // TEME is defined so that R3(GMST) takes it to the Earth-fixed (PEF) frame, while the true
+  // of date frame needs R3(GAST) (erfa.gst94 = gmst82 + eqeq94). So
+  // R3(GMST) * dcm_NM must equal R3(GAST) * dcm_TM: this pins the sign of the R3(Eq_eq) step.
+  double worst = 0.0;
+  for (const auto& r : oracle::kFrameRows) {
+    const JulianDate tt{r.tt1, r.tt2};
+    const Nutation n = nutation_lowprec(centuries_since_j2000(tt));
+    const math::Mat3d via_teme = dcm_EN(gmst82_rad(JulianDate{r.ut1_1, r.ut1_2})) * dcm_NM(tt);
+    const math::Mat3d via_tod = rot3(r.gst) * dcm_TM(n);
+    worst = std::fmax(worst, angle_between_dcms(via_teme, via_tod));
+  }
+  EXPECT_LT(worst, 0.7 * kArcsec);  // our 4-term Eq_eq vs eqeq94 (measured 0.2")
+  std::printf("R3(GMST) dcm_NM vs R3(gst94) dcm_TM: max %.3f arcsec\n", worst / kArcsec);
+}
+
 TEST(Teme, DiffersFromJ2000ByPrecessionIn2026) {
   // ARCHITECTURE.md: "about 0.35 degrees in 2026". 26.2 years x 50.3"/yr = 0.366 deg.
   const JulianDate tt{2461119.5, 0.0};  // 2026-03-20
