@@ -7,6 +7,7 @@
 #include <random>
 
 #include "can_protocol/cfp.hpp"
+#include "can_protocol/crc32c.hpp"
 #include "can_protocol/reassembler.hpp"
 #include "test_util.hpp"
 
@@ -282,6 +283,30 @@ TEST(Cfp2Reassembly, OverflowPastMtuIsRejected) {
   EXPECT_EQ(s, Status::OutOfRange);
   EXPECT_EQ(k - 1, 32u);  // 4 + 31*8 = 252 fits, the 32nd fragment would reach 260
   EXPECT_EQ(c.overflows, 1u);
+}
+
+// Known CFP2 limitation (docs/CSP.md): the 3-bit fragment counter cannot see the loss of
+// exactly 8 consecutive fragments, and there is no length field, so the packet arrives 64
+// bytes short. The CSP CRC32 trailer is what catches it; packets longer than 68 bytes that
+// matter should carry CSP_FCRC32.
+TEST(Cfp2Reassembly, EightLostFragmentsNeedCrc32ToBeCaught) {
+  IfCounters c;
+  Reassembler<2> r(Version::V2, c);
+  Packet p = test::make_packet(96, 4);  // 4 + 12*8 -> 13 frames
+  p.id = id_for(Version::V2, 6);
+  p.id.flags = flags::kCrc32;
+  ASSERT_EQ(crc32_append(p), Status::Ok);  // 100 bytes on the wire
+  Frames fr = encode(Version::V2, p);
+  ASSERT_EQ(fr.n, 13u);
+  Packet out;
+  Status last = Status::NotReady;
+  for (std::size_t k = 0; k < fr.n; ++k) {
+    if (k >= 2 && k < 10) continue;  // fragments 2..9 lost: counters 2..7,0,1
+    last = r.push(fr.f[k], 0, out);
+  }
+  ASSERT_EQ(last, Status::Ok);  // CFP2 alone cannot tell
+  EXPECT_EQ(out.length, 100u - 64u);
+  EXPECT_EQ(crc32_verify(out, Version::V2), Status::Crc);  // the trailer does
 }
 
 // Randomised abuse of valid frame streams (drops, repeats, swaps, id/DLC bit flips; payload
