@@ -25,8 +25,8 @@ void Sha1::reset() {
 // FIPS 180-4 section 6.1.2, with the 16-word rolling schedule.
 void Sha1::block(const std::uint8_t* b) {
   std::uint32_t w[16];
-  for (int t = 0; t < 16; ++t) {
-    w[t] = load_be32(b + 4 * t);
+  for (std::size_t t = 0; t < 16; ++t) {
+    w[t] = load_be32(b + 4u * t);
   }
   std::uint32_t a = h_[0], bb = h_[1], c = h_[2], d = h_[3], e = h_[4];
   for (int t = 0; t < 80; ++t) {
@@ -84,8 +84,8 @@ void Sha1::finish(std::uint8_t out[kSha1DigestSize]) {
   store_be32(len, static_cast<std::uint32_t>(bits >> 32));
   store_be32(len + 4, static_cast<std::uint32_t>(bits));
   update(len, 8);
-  for (int i = 0; i < 5; ++i) {
-    store_be32(out + 4 * i, h_[i]);
+  for (std::size_t i = 0; i < 5; ++i) {
+    store_be32(out + 4u * i, h_[i]);
   }
 }
 
