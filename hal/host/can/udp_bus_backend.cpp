@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "hal/host/can/udp_bus_slots.hpp"
 #include "hal/host/can/udp_bus_wire.hpp"
 
 namespace adcs::hal {
@@ -29,6 +30,8 @@ std::unique_ptr<UdpBusBackend> UdpBusBackend::open(int base_port, std::string& e
     error = "udp: port " + std::to_string(base_port) + " outside 1..65520";
     return nullptr;
   }
+  detail::UniqueFd lock = detail::open_udp_bus_lock(base_port, error);
+  if (lock.get() < 0) return nullptr;
   for (int slot = 0; slot < kSlots; ++slot) {
     detail::UniqueFd sock(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
     if (sock.get() < 0) {
@@ -42,7 +45,14 @@ std::unique_ptr<UdpBusBackend> UdpBusBackend::open(int base_port, std::string& e
     }
     const sockaddr_in a = loopback_addr(base_port + slot);
     if (::bind(sock.get(), reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) {
-      return std::unique_ptr<UdpBusBackend>(new UdpBusBackend(std::move(sock), base_port, slot));
+      // Bound first, then marked live: a sender that sees the lock reaches the socket.
+      if (!detail::lock_udp_bus_slot(lock.get(), slot)) {
+        error = detail::errno_message(
+            ("udp: cannot lock slot in " + detail::udp_bus_lock_path(base_port)).c_str(), errno);
+        return nullptr;
+      }
+      return std::unique_ptr<UdpBusBackend>(
+          new UdpBusBackend(std::move(sock), std::move(lock), base_port, slot));
     }
     if (errno != EADDRINUSE) {
       error = detail::errno_message(
@@ -64,11 +74,11 @@ Status UdpBusBackend::send(const CanFrame& frame) {
   }
   bool failed = false;
   for (int s = 0; s < kSlots; ++s) {
-    if (s == slot_) continue;
+    if (s == slot_ || !detail::udp_bus_slot_live(lock_.get(), s)) continue;
     const sockaddr_in a = loopback_addr(base_port_ + s);
     const ssize_t n = ::sendto(sock_.get(), wire, sizeof wire, MSG_DONTWAIT,
                                reinterpret_cast<const sockaddr*>(&a), sizeof a);
-    // ECONNREFUSED can only be a late ICMP report for an unbound slot: not a local failure.
+    // ECONNREFUSED can only be a late ICMP report (a member that just left): not local.
     if (n != static_cast<ssize_t>(sizeof wire) && !(n < 0 && errno == ECONNREFUSED)) {
       failed = true;
     }

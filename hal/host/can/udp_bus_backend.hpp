@@ -1,9 +1,10 @@
 // udp:PORT loopback bus: CAN between processes on one machine without kernel CAN.
 // A bus is the 16 UDP ports PORT..PORT+15 on 127.0.0.1 ("slots"). A member binds the first
-// free slot (no SO_REUSEADDR, so bind() is the atomic slot claim) and sends each frame as
-// one 16-byte datagram (udp_bus_wire.hpp) to every other slot; datagrams to unbound slots
-// vanish. So every frame reaches every other member and not the sender, in order per
-// sender; a member that exits or crashes frees its slot, and no files are left behind.
+// free slot (no SO_REUSEADDR, so bind() is the atomic slot claim), then marks it live with
+// a lock on byte `slot` of /tmp/adcs-udpbus-PORT.lock (udp_bus_slots.hpp), and sends each
+// frame as one 16-byte datagram (udp_bus_wire.hpp) to every other live slot. So every
+// frame reaches every other member and not the sender, in order per sender; a member that
+// exits or crashes frees its slot and its lock (the kernel releases both): nothing stale.
 // The bounded RX queue is the socket's receive buffer; overflow is counted exactly by the
 // kernel (SO_MEMINFO) and reported as stats().rx_dropped. Design notes: docs/VCAN.md.
 #pragma once
@@ -21,7 +22,8 @@ class UdpBusBackend final : public CanBackend {
   static constexpr int kSlots = 16;
   static constexpr int kRcvBufBytes = 256 * 1024;  //!< requested SO_RCVBUF (kernel doubles)
 
-  /// nullptr + reason if base_port is outside [1, 65535 - 15] or all 16 slots are taken.
+  /// nullptr + reason if base_port is outside [1, 65535 - 15], all 16 slots are taken or
+  /// the lock file cannot be opened or locked.
   static std::unique_ptr<UdpBusBackend> open(int base_port, std::string& error);
 
   /// InvalidArgument for id > 29 bits or dlc > 8; Io if a datagram could not be sent for a
@@ -41,11 +43,12 @@ class UdpBusBackend final : public CanBackend {
   int slot() const { return slot_; }
 
  private:
-  UdpBusBackend(detail::UniqueFd sock, int base_port, int slot)
-      : sock_(std::move(sock)), base_port_(base_port), slot_(slot) {}
+  UdpBusBackend(detail::UniqueFd sock, detail::UniqueFd lock, int base_port, int slot)
+      : sock_(std::move(sock)), lock_(std::move(lock)), base_port_(base_port), slot_(slot) {}
   bool from_bus_member(const void* addr, unsigned addr_len) const;
 
   detail::UniqueFd sock_;
+  detail::UniqueFd lock_;
   int base_port_;
   int slot_;
   std::uint16_t tx_seq_ = 0;

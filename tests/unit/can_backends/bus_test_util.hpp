@@ -13,11 +13,12 @@
 
 namespace adcs::hal::test {
 
-/// A base port whose 16 slots are all free now. Ranges below 32768 stay clear of Linux's
-/// ephemeral ports; the pid spreads concurrent ctest processes over different ranges.
+/// A base port whose 16 slots are all free now, out of 64 ranges in 20000..21023 (below
+/// Linux's ephemeral ports; at most 64 lock files /tmp/adcs-udpbus-*.lock). The pid picks
+/// the first range tried, so concurrent ctest processes start on different ranges.
 inline int free_bus_port() {
   for (int k = 0; k < 64; ++k) {
-    const int base = 20000 + static_cast<int>(((::getpid() + k * 37) % 750) * 16);
+    const int base = 20000 + static_cast<int>(((::getpid() + k * 37) % 64) * 16);
     bool all_free = true;
     for (int s = 0; s < 16 && all_free; ++s) {
       const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);

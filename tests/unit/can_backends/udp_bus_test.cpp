@@ -122,6 +122,31 @@ TEST(UdpBus, MemberLeavingDoesNotBreakOthersAndItsSlotIsReused) {
   EXPECT_EQ(a->receive(f), Status::NotReady);
 }
 
+TEST(UdpBus, OnlyLiveMembersAreSentTo) {
+  const int port = free_bus_port();
+  ASSERT_GT(port, 0);
+  auto a = join(port);  // slot 0
+  ASSERT_TRUE(a);
+  // A foreign socket on slot 1's port holds no slot lock: it must not get bus traffic,
+  // and the next member skips the taken port.
+  const int foreign = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_port = htons(static_cast<std::uint16_t>(port + 1));
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(foreign, reinterpret_cast<sockaddr*>(&at), sizeof at), 0);
+  auto b = join(port);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(dynamic_cast<UdpBusBackend*>(b.get())->slot(), 2);
+  ASSERT_EQ(a->send(counted_frame(3, 7, 0)), Status::Ok);
+  CanFrame f{};
+  ASSERT_EQ(receive_wait(*b, f), Status::Ok);
+  EXPECT_EQ(counter_of(f), 7u);
+  std::uint8_t buf[32];
+  EXPECT_EQ(::recv(foreign, buf, sizeof buf, MSG_DONTWAIT), -1);  // nothing was sent there
+  ::close(foreign);
+}
+
 TEST(UdpBus, AllSlotsTakenIsAClearError) {
   const int port = free_bus_port();
   ASSERT_GT(port, 0);
