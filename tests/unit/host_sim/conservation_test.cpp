@@ -24,7 +24,7 @@ TEST(Conservation, TenDegPerSecondOverOneOrbit) {
 
 TEST(Conservation, SevenHundredTwentyDegPerSecondReducedSpan) {
   // The full day (86 400 s, limit 1e-4) is verify_torque_free_720dps_1_day(), run by
-  // `./adcs verify` (release: ~5e-7 momentum, ~9e-7 energy). Under the sanitisers we run
+  // `./adcs verify` (release: 1.1e-6 momentum, 1.8e-6 energy, 1.9 s). Under the sanitisers we run
   // 1000 s; the error grows about linearly, so the limit scales to 1e-4 · 1000/86400.
   const Vec3d w0 = Vec3d(1.0, -2.0, 3.0).normalized() * math::deg2rad(720.0);
   const TorqueFreeResult r = run_torque_free(aausat3_config().inertia_B, w0, 1000.0);
