@@ -11,7 +11,7 @@
 // m_ctrl is the TOTAL dipole of the spacecraft, i.e. the coils command −C_d Ḃ and m_pm is the
 // physical magnet, kept on purpose as a compass (§7.1, Fig. 7.5 graph 3). PmTerm::kNone is
 // that reading (seed default); PmTerm::kCompensate makes the coils cancel the magnet so the
-// total dipole is −C_d Ḃ. tests/unit/bdot/bdot_pm_test.cpp checks both numerically, and that
+// total dipole is −C_d Ḃ. tests/unit/bdot/bdot_law_test.cpp checks both numerically, and that
 // adding +m_pm to the coil command (the literal alternative) breaks the energy decrease.
 #pragma once
 #include <cstdint>

@@ -24,7 +24,10 @@ Status Bdot<S>::configure(const BdotConfig<S>& c) {
   for (int i = 0; i < 3; ++i) {
     ok_limits = ok_limits && c.m_max_B[i] >= Dipole{};
   }
-  const bool ok_done = c.done.shift >= 1 && c.done.shift <= 20 && !N::sq_less(c.done.leave_rate2, kOneSq, c.done.enter_rate2);
+  // enter <= leave <= 1 rad/s (the fixed comparison needs ω_thr² <= 1 to stay in 64 bits).
+  const bool ok_done = c.done.shift >= 1 && c.done.shift <= 20 &&
+                       !N::sq_less(c.done.leave_rate2, kOneSq, c.done.enter_rate2) &&
+                       !N::sq_less(kOneSq, kOneSq, c.done.leave_rate2);
   if (!(ok_rates && ok_window && ok_gain && ok_limits && ok_done)) {
     return Status::InvalidArgument;
   }

@@ -50,6 +50,7 @@ void run_sequence(const BdotConfig<float>& cf, const BdotConfig<QB>& cq, unsigne
   const double dcd = std::fabs(cq.cd.to_double() - static_cast<double>(cf.cd));
   const double dk = std::fabs(cq.k_sched.to_double() - static_cast<double>(cf.k_sched));
   double Y = 0, DX = 0;
+  bool prev_glitched = false;
   Vec3d x_prev(0, 0, 0);
   for (int k = 0; k < 3000; ++k) {
     const Vec3d b_B = math::rotate(att, b_N);
@@ -57,12 +58,20 @@ void run_sequence(const BdotConfig<float>& cf, const BdotConfig<QB>& cq, unsigne
     MagSample<float> sfs;
     Vec3d xq;
     for (int i = 0; i < 3; ++i) {
-      sqs.b_B_uT[i] = QB::from_double(b_B[i] + 0.1 * n01(rng));
+      // 1 % glitches of ±40 uT exercise the outlier path (identical decisions expected).
+      const double glitch = (k % 97 == 13 && i == k % 3) ? (k % 2 ? 40.0 : -40.0) : 0.0;
+      sqs.b_B_uT[i] = QB::from_double(b_B[i] + 0.1 * n01(rng) + glitch);
       sfs.b_B_uT[i] = static_cast<float>(sqs.b_B_uT[i].to_double());  // exact
       xq[i] = sqs.b_B_uT[i].to_double();
     }
     sqs.valid = sfs.valid = true;
-    if (k > 0) DX = std::max(DX, (xq - x_prev).cwiseAbs().maxCoeff());
+    // DX: largest step the filter sees. A replaced sample is the median of the last 5, so
+    // its step to the neighbours spans at most N/2 + 1 = 3 nominal steps: DX = 3·max nominal.
+    const bool glitched = (k % 97 == 13);
+    if (k > 0 && !glitched && !prev_glitched) {
+      DX = std::max(DX, 3.0 * (xq - x_prev).cwiseAbs().maxCoeff());
+    }
+    prev_glitched = glitched;
     x_prev = xq;
     const TimeUs t = static_cast<TimeUs>(k) * 100000U;
     const auto of = f.step(sfs, t);
@@ -101,6 +110,8 @@ void run_sequence(const BdotConfig<float>& cf, const BdotConfig<QB>& cq, unsigne
       st.max_dduty = std::max(st.max_dduty, dd);
     }
   }
+  EXPECT_GT(q.faults().outliers, 20U);  // the glitches were seen and replaced ...
+  EXPECT_EQ(q.faults().outliers, f.faults().outliers);  // ... identically
 }
 
 TEST(FixedVsFloat, SeedConfigWithinBound) {
