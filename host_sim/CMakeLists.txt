@@ -1,1 +1,2 @@
 add_subdirectory(truth)
+add_subdirectory(cli)
