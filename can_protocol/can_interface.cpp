@@ -41,6 +41,7 @@ Status CanInterface::transmit(const Packet& p, std::uint16_t via) {
     ++counters_.tx_frames;
   }
   ++counters_.tx_packets;
+  counters_.tx_bytes += p.length;
   return Status::Ok;
 }
 
@@ -63,6 +64,7 @@ Status CanInterface::poll(std::uint64_t now_us, Packet& out) {
       continue;
     }
     if (rx_.push(f, now_us, out) == Status::Ok) {
+      counters_.rx_bytes += out.length;
       return Status::Ok;
     }
   }

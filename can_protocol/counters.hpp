@@ -9,6 +9,8 @@ struct IfCounters {
   std::uint32_t tx_packets = 0;    //!< packets fully handed to the controller
   std::uint32_t tx_frames = 0;     //!< CAN frames accepted by the controller
   std::uint32_t tx_errors = 0;     //!< packets whose transmission failed part-way
+  std::uint32_t tx_bytes = 0;      //!< [bytes] payload of tx_packets
+  std::uint32_t rx_bytes = 0;      //!< [bytes] payload of rx_packets
   std::uint32_t rx_frames = 0;     //!< CAN frames offered to the reassembler
   std::uint32_t rx_packets = 0;    //!< packets reassembled and delivered
   std::uint32_t drops = 0;         //!< partial packets discarded (any reason)

@@ -23,13 +23,44 @@ void put_u32(Packet& reply, std::uint32_t v) {
 
 }  // namespace
 
+// libcsp do_cmp_if_stats: counters of the named interface, big-endian. Mapping of ours:
+// rx_error = overflows + pool_exhausted + crc_errors (libcsp counts those as rx_error),
+// autherr = hmac_errors, irq = rx_frames (nearest equivalent of driver interrupts).
+Status Services::if_stats(const Packet& req, Packet& reply) const {
+  if (if_counters_ == nullptr || req.length < 2u + kIfNameLen) {
+    return Status::NotReady;
+  }
+  char name[kIfNameLen]{};
+  std::memcpy(name, req.data + 2, kIfNameLen);
+  name[kIfNameLen - 1] = '\0';
+  if (std::strncmp(name, if_name_, kIfNameLen) != 0) {
+    return Status::NotReady;
+  }
+  const IfCounters& c = *if_counters_;
+  const std::uint32_t v[10] = {c.tx_packets, c.rx_packets, c.tx_errors,
+                               c.overflows + c.pool_exhausted + c.crc_errors,
+                               c.drops, c.hmac_errors, c.frame_errors, c.tx_bytes,
+                               c.rx_bytes, c.rx_frames};
+  reply.data[0] = kCmpReply;
+  reply.data[1] = kCmpIfStats;
+  std::uint8_t* w = put_field(reply.data + 2, if_name_, kIfNameLen);
+  for (std::size_t i = 0; i < 10; ++i) {
+    store_be32(w + 4u * i, v[i]);
+  }
+  reply.length = static_cast<std::uint16_t>(kCmpIfStatsSize);
+  return Status::Ok;
+}
+
 Status Services::cmp(const Packet& req, Packet& reply) const {
   if (req.length < 2u || req.data[0] != kCmpRequest) {
     return Status::NotReady;
   }
   const std::uint8_t code = req.data[1];
+  if (code == kCmpIfStats) {
+    return if_stats(req, reply);
+  }
   if (code != kCmpIdent && code != kCmpIdentExt) {
-    return Status::NotReady;  // route_set, if_stats, peek, poke, clock: not offered
+    return Status::NotReady;  // route_set, peek, poke, clock: not offered
   }
   std::uint8_t* w = reply.data;
   *w++ = kCmpReply;

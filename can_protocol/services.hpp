@@ -1,6 +1,8 @@
 // Standard CSP services on libcsp's port numbers (src/csp_service_handler.c):
 //   0 CMP   type 0x00 request / 0xFF reply; code 1 ident: hostname[20] model[30]
 //           revision[20] date[12] time[9], NUL-padded (93-byte reply, as libcsp expects)
+//           code 3 if_stats: interface[11], then BE32 tx, rx, tx_error, rx_error, drop,
+//           autherr, frame, txbytes, rxbytes, irq (53-byte reply)
 //           code 0x41 (this project): the ident fields, then firmware version (BE32) and
 //           dictionary hash (BE32) - a separate code because libcsp clients reject an
 //           ident reply whose length is not exactly 93.
@@ -14,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "can_protocol/counters.hpp"
 #include "can_protocol/csp_types.hpp"
 #include "common/core/status.hpp"
 
@@ -22,7 +25,10 @@ namespace adcs::csp {
 inline constexpr std::uint8_t kCmpRequest = 0x00;
 inline constexpr std::uint8_t kCmpReply = 0xFF;
 inline constexpr std::uint8_t kCmpIdent = 1;
+inline constexpr std::uint8_t kCmpIfStats = 3;
 inline constexpr std::uint8_t kCmpIdentExt = 0x41;
+inline constexpr std::size_t kIfNameLen = 11;                    //!< CSP_CMP_ROUTE_IFACE_LEN
+inline constexpr std::size_t kCmpIfStatsSize = 2 + kIfNameLen + 40;  // 53
 inline constexpr std::size_t kHostnameLen = 20, kModelLen = 30, kRevisionLen = 20,
                              kDateLen = 12, kTimeLen = 9;
 inline constexpr std::size_t kCmpIdentSize =
@@ -58,15 +64,23 @@ struct IdentInfo {
 class Services {
  public:
   Services(const IdentInfo& ident, SystemControl& sys) : ident_(ident), sys_(sys) {}
+  /// Interface reported by CMP if_stats (libcsp's CAN interface is named "CAN").
+  void set_interface(const char* name, const IfCounters* counters) {
+    if_name_ = name;
+    if_counters_ = counters;
+  }
   /// Build the reply to req (port = req.id.dport). Ok: send reply (header not yet set);
   /// NotReady: no reply (reboot, malformed or unknown request).
   [[nodiscard]] Status handle(const Packet& req, std::uint64_t now_us, Packet& reply);
 
  private:
   Status cmp(const Packet& req, Packet& reply) const;
+  Status if_stats(const Packet& req, Packet& reply) const;
 
   IdentInfo ident_;
   SystemControl& sys_;
+  const char* if_name_ = "CAN";
+  const IfCounters* if_counters_ = nullptr;
 };
 
 }  // namespace adcs::csp

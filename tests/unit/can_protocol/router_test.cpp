@@ -216,6 +216,35 @@ TEST_P(Link, CmpIdentMatchesLibcspLayoutAndExtensionAddsVersionAndHash) {
   EXPECT_FALSE(ground_receive(r, 0));
 }
 
+TEST_P(Link, CmpIfStatsReportsInterfaceCountersBigEndian) {
+  services.set_interface("CAN", &adcs.iface.counters());
+  Packet ping = request(port::kPing);
+  ping.length = 20;
+  ASSERT_EQ(ground.router.sendto(ping), Status::Ok);
+  exchange(0);
+  Packet r;
+  ASSERT_TRUE(ground_receive(r, 0));
+  Packet p = request(port::kCmp);
+  p.data[0] = kCmpRequest;
+  p.data[1] = kCmpIfStats;
+  std::memcpy(p.data + 2, "CAN", 4);
+  p.length = static_cast<std::uint16_t>(kCmpIfStatsSize);
+  ASSERT_EQ(ground.router.sendto(p), Status::Ok);
+  exchange(0);
+  ASSERT_TRUE(ground_receive(r, 0));
+  ASSERT_EQ(r.length, 53u);
+  EXPECT_EQ(r.data[1], kCmpIfStats);
+  EXPECT_STREQ(reinterpret_cast<const char*>(r.data + 2), "CAN");
+  EXPECT_EQ(load_be32(r.data + 13), 1u);       // tx: the ping reply
+  EXPECT_EQ(load_be32(r.data + 17), 2u);       // rx: ping + if_stats request
+  EXPECT_EQ(load_be32(r.data + 13 + 28), 20u);  // txbytes
+  EXPECT_EQ(load_be32(r.data + 13 + 32), 20u + 53u);  // rxbytes
+  std::memcpy(p.data + 2, "I2C", 4);  // unknown interface: no reply
+  ASSERT_EQ(ground.router.sendto(p), Status::Ok);
+  exchange(0);
+  EXPECT_FALSE(ground_receive(r, 0));
+}
+
 TEST_P(Link, PsNeedsTheSanityByte) {
   Packet p = request(port::kPs);
   p.data[0] = kPsRequestByte;
