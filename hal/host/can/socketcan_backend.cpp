@@ -77,7 +77,11 @@ Status SocketCanBackend::receive(CanFrame& frame) {
   for (int i = 0; i < kMaxReadsPerReceive; ++i) {
     can_frame in{};
     const ssize_t n = ::recv(sock_.get(), &in, sizeof in, MSG_DONTWAIT);
-    if (n < 0) return (errno == EAGAIN || errno == EWOULDBLOCK) ? Status::NotReady : Status::Io;
+    if (n < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK) return Status::NotReady;
+      if (errno == ENETDOWN) counters_.state = CanBusState::BusOff;  // interface went down
+      return Status::Io;
+    }
     if (n != static_cast<ssize_t>(sizeof in)) {  // CAN FD frames are not enabled: unexpected
       ++stats_.rx_ignored;
       continue;

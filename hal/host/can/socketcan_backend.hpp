@@ -17,10 +17,12 @@ class SocketCanBackend final : public CanBackend {
   static std::unique_ptr<SocketCanBackend> open(const std::string& iface, std::string& error);
 
   /// Busy when the kernel TX queue is full (EAGAIN/ENOBUFS); Io when bus-off (latched from
-  /// an error frame, or ENETDOWN from the kernel); InvalidArgument for id > 29 bits/dlc > 8.
+  /// an error frame, or ENETDOWN: interface down, which latches BusOff too);
+  /// InvalidArgument for id > 29 bits/dlc > 8.
   Status send(const CanFrame& frame) override;
   /// Reads pending frames (bounded), folds error frames into the counters, skips standard
-  /// and RTR frames; NotReady when no extended data frame is pending.
+  /// and RTR frames; NotReady when no extended data frame is pending. Io (once, with BusOff
+  /// latched) when the kernel reports the interface went down (ENETDOWN).
   Status receive(CanFrame& frame) override;
   CanErrorCounters error_counters() const override { return counters_; }
   /// Clears the latched BusOff so sends are tried again. The controller restart itself is

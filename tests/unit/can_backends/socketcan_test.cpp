@@ -2,10 +2,13 @@
 // machine) only the clean failure is tested; with CAN and a vcan0 interface (the QEMU VM
 // of tests/vcan/) the real exchange, error-frame subscription and bus-off handling are.
 #include <gtest/gtest.h>
+
+#include <cstring>
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -143,6 +146,47 @@ TEST(SocketCanVcan, ErrorFramesReachSubscribersAndDriveBusState) {
   EXPECT_EQ(b->error_counters().state, CanBusState::ErrorActive);
   EXPECT_EQ(b->send(counted_frame(1, 2, 1)), Status::Ok);
   EXPECT_EQ(b->stats().recovery_requests, 1u);
+}
+
+}  // namespace
+}  // namespace adcs::hal
+
+namespace adcs::hal {
+namespace {
+
+/// ip link set vcan0 up/down, via SIOCSIFFLAGS (root in the VM).
+bool set_vcan0_up(bool up) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ifreq r{};
+  std::strncpy(r.ifr_name, "vcan0", IFNAMSIZ - 1);
+  bool done = fd >= 0 && ::ioctl(fd, SIOCGIFFLAGS, &r) == 0;
+  if (done) {
+    r.ifr_flags = static_cast<short>(up ? (r.ifr_flags | IFF_UP) : (r.ifr_flags & ~IFF_UP));
+    done = ::ioctl(fd, SIOCSIFFLAGS, &r) == 0;
+  }
+  if (fd >= 0) ::close(fd);
+  return done;
+}
+
+TEST(SocketCanVcan, InterfaceDownLatchesBusOffUntilRecovery) {
+  if (!have_vcan0()) GTEST_SKIP() << "needs kernel CAN and vcan0";
+  std::string err;
+  auto a = open_can_backend("socketcan:vcan0", err);
+  auto b = open_can_backend("socketcan:vcan0", err);
+  ASSERT_TRUE(a && b) << err;
+  ASSERT_TRUE(set_vcan0_up(false));
+  EXPECT_EQ(a->send(counted_frame(0x77, 1, 0)), Status::Io);  // kernel: ENETDOWN
+  EXPECT_EQ(a->error_counters().state, CanBusState::BusOff);
+  CanFrame f{};
+  EXPECT_EQ(b->receive(f), Status::Io);  // the socket's pending ENETDOWN, reported once
+  EXPECT_EQ(b->error_counters().state, CanBusState::BusOff);
+  ASSERT_TRUE(set_vcan0_up(true));
+  EXPECT_EQ(a->send(counted_frame(0x77, 2, 0)), Status::Io);  // still latched
+  a->request_recovery();
+  EXPECT_EQ(a->send(counted_frame(0x77, 3, 0)), Status::Ok);
+  ASSERT_EQ(receive_wait(*b, f), Status::Ok);
+  EXPECT_EQ(counter_of(f), 3u);
+  EXPECT_EQ(a->stats().tx_failed, 2u);
 }
 
 }  // namespace
