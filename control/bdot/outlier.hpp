@@ -68,7 +68,7 @@ class OutlierFilter {
 
  private:
   Field median(int axis) const {
-    Field s[kMaxWindow];
+    Field s[kMaxWindow]{};  // value-initialised: gcc -O3 cannot see that n_ >= 1
     for (int k = 0; k < n_; ++k) {
       const Field v = buf_[k][axis];
       int j = k;
