@@ -43,8 +43,14 @@ Connection* Router::find_conn(std::uint16_t peer, std::uint8_t peer_port,
 Connection* Router::new_conn() {
   for (Connection& c : conns_) {
     if (!c.open) {
-      c = Connection{};
+      // Field by field: a Connection{} temporary would put 568 bytes on the stack.
       c.open = true;
+      c.accepted = false;
+      c.peer = 0;
+      c.peer_port = 0;
+      c.local_port = 0;
+      c.flags = 0;
+      c.rx.clear();
       return &c;
     }
   }

@@ -245,6 +245,27 @@ TEST_P(Link, CmpIfStatsReportsInterfaceCountersBigEndian) {
   EXPECT_FALSE(ground_receive(r, 0));
 }
 
+TEST_P(Link, EveryLengthWithHmacAndCrcEndToEnd) {
+  Socket s;
+  ASSERT_EQ(adcs.router.bind(30, s), Status::Ok);
+  const std::uint16_t max_len = static_cast<std::uint16_t>(kMtu - 8u);  // tag + CRC
+  for (std::uint16_t len = 0; len <= max_len; ++len) {
+    Packet p = test::make_packet(len, static_cast<std::uint8_t>(len));
+    p.id = request(30, flags::kCrc32 | flags::kHmac).id;
+    const Packet sent = p;
+    ASSERT_EQ(ground.router.sendto(p), Status::Ok) << len;
+    exchange(0);
+    Packet got;
+    ASSERT_TRUE(s.recv(got)) << len;
+    ASSERT_TRUE(test::same_payload(got, sent)) << len;
+  }
+  Packet too_long = test::make_packet(static_cast<std::uint16_t>(max_len + 1));
+  too_long.id = request(30, flags::kCrc32 | flags::kHmac).id;
+  EXPECT_EQ(ground.router.sendto(too_long), Status::NoResource);
+  EXPECT_EQ(adcs.iface.counters().crc_errors + adcs.iface.counters().hmac_errors, 0u);
+  EXPECT_EQ(adcs.router.counters().delivered, max_len + 1u);
+}
+
 TEST_P(Link, PsNeedsTheSanityByte) {
   Packet p = request(port::kPs);
   p.data[0] = kPsRequestByte;
