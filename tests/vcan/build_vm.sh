@@ -37,8 +37,9 @@ for tool in apt-cache apt-get dpkg-deb cpio gzip ldd; do
   command -v "$tool" >/dev/null || die "missing tool '$tool'"
 done
 busybox=/bin/busybox
-[ -x "$busybox" ] && ! ldd "$busybox" >/dev/null 2>&1 ||
+if [ ! -x "$busybox" ] || ldd "$busybox" >/dev/null 2>&1; then
   die "$busybox is missing or not static: install busybox-static"
+fi
 
 modules="net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko"
 
@@ -59,17 +60,20 @@ fetch_kernel() {
   fi
   [ -n "$pkg" ] || die "cannot resolve the package linux-image-amd64 depends on"
   mkdir -p "$cache/deb"
-  deb=$(ls "$cache/deb/${pkg}_"*.deb 2>/dev/null | head -n1 || true)
+  deb=$(find "$cache/deb" -name "${pkg}_*.deb" | head -n1)
   if [ -z "$deb" ]; then
     echo "build_vm.sh: apt-get download $pkg" >&2
     (cd "$cache/deb" && apt-get download "$pkg" >&2) || die "apt-get download $pkg failed"
-    deb=$(ls "$cache/deb/${pkg}_"*.deb | head -n1)
+    deb=$(find "$cache/deb" -name "${pkg}_*.deb" | head -n1)
+    [ -n "$deb" ] || die "apt-get download $pkg produced no .deb"
   fi
   tmp=$(mktemp -d "$cache/extract.XXXXXX")
   local patterns=("./boot/vmlinuz-*")
   for m in $modules; do patterns+=("*/kernel/$m*"); done
-  dpkg-deb --fsys-tarfile "$deb" | tar -x -C "$tmp" --wildcards "${patterns[@]}" ||
-    die "extracting $deb failed"
+  if ! dpkg-deb --fsys-tarfile "$deb" | tar -x -C "$tmp" --wildcards "${patterns[@]}"; then
+    rm -rf "$tmp" "$deb"
+    die "extracting $deb failed (deleted it: rerun to download again)"
+  fi
   rm -rf "$kdir" && mkdir -p "$kdir"
   cp "$tmp"/boot/vmlinuz-* "$kdir/vmlinuz"
   for m in $modules; do

@@ -24,7 +24,7 @@ done
 /opt/bin/ip link add dev vcan0 type vcan || result FAIL "ip link add vcan0 type vcan"
 /opt/bin/ip link set up vcan0 || result FAIL "ip link set up vcan0"
 echo "VCAN: vcan0 up; running /test.sh"
-cd /tmp
+cd /tmp || result FAIL "no /tmp"
 sh /test.sh
 rc=$?
 if [ "$rc" -eq 0 ]; then result PASS; else result FAIL "test script exited $rc"; fi
