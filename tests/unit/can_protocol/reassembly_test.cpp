@@ -175,6 +175,37 @@ TEST_P(BothVersions, ShortBeginIsRejected) {
   EXPECT_EQ(r.free_slots(), 2u);
 }
 
+// Arbitrary frames (random ids in a narrow key space so that frames collide with partial
+// packets, DLC 0..15, random data): the reassembler must stay within its pool (ASan/UBSan
+// watch the memory), account for every frame, and only deliver packets within the MTU.
+TEST_P(BothVersions, RandomFramesKeepThePoolConsistent) {
+  const Version v = GetParam();
+  IfCounters c;
+  Reassembler<3> r(v, c, 2000u);
+  std::mt19937 rng(7u);
+  std::uint32_t delivered = 0;
+  for (std::uint32_t i = 0; i < 100000u; ++i) {
+    hal::CanFrame f;
+    // Key bits from a handful of values, type/remain/counter bits random.
+    const std::uint32_t key = v == Version::V1 ? cfp1::make_id(rng() % 2, 3, 0, 0, rng() % 3)
+                                               : cfp2::make_id(1, 3, rng() % 3, 0, 0, false, false);
+    const std::uint32_t noise = v == Version::V1 ? (rng() & ~cfp1::kConnMask & 0x1FFFFFFFu)
+                                                 : (rng() & ~cfp2::kConnMask & 0x1FFFFFFFu);
+    f.id = key | noise;
+    f.dlc = static_cast<std::uint8_t>(rng() % 16);
+    for (auto& b : f.data) b = static_cast<std::uint8_t>(rng());
+    Packet out;
+    if (r.push(f, i * 100u, out) == Status::Ok) {
+      ASSERT_LE(out.length, kMtu);
+      ++delivered;
+    }
+    ASSERT_LE(r.free_slots(), 3u);
+  }
+  EXPECT_EQ(c.rx_frames, 100000u);
+  EXPECT_EQ(c.rx_packets, delivered);
+  EXPECT_GT(c.frame_errors + c.overflows, 10000u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Cfp, BothVersions, ::testing::Values(Version::V1, Version::V2));
 
 TEST(Cfp1Reassembly, LengthAboveMtuIsRejected) {
