@@ -57,46 +57,37 @@ E4Result run_e4(bool disturbances_on, double dt = 1.0) {
   return r;
 }
 
-class SeedE4 : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { result_ = new E4Result(run_e4(true)); }
-  static void TearDownTestSuite() {
-    delete result_;
-    result_ = nullptr;
-  }
-  static const E4Result& r() { return *result_; }
-  static void expect_in_band(double value, double seed) {
-    EXPECT_GE(value, 0.5 * seed) << "value " << value << " seed " << seed;
-    EXPECT_LE(value, 1.1 * seed) << "value " << value << " seed " << seed;
-  }
-  static E4Result* result_;
-};
-E4Result* SeedE4::result_ = nullptr;
-
-TEST_F(SeedE4, OrbitIsTenOrbitsOfAbout5840s) { EXPECT_NEAR(r().period, 5840.0, 5.0); }
-
-TEST_F(SeedE4, DipoleFieldMaximumIsNearTheSeedRange) {
-  // §4.5 / Fig. E.5: 18 000 … 48 000 nT at 630 km (IGRF). The centred dipole reaches
-  // 2·|g1|·(a/r)³ = 44 790 nT on its axis — about 7 % below IGRF's maximum (documented).
-  EXPECT_GT(r().b_max, 43000e-9);
-  EXPECT_LT(r().b_max, 44800e-9);
+void expect_in_band(const char* what, double value, double seed) {
+  EXPECT_GE(value, 0.5 * seed) << what << ": " << value << " N m vs seed " << seed;
+  EXPECT_LE(value, 1.1 * seed) << what << ": " << value << " N m vs seed " << seed;
 }
 
-TEST_F(SeedE4, GravityGradientMaximum) { expect_in_band(r().gg, seed001::kMaxGravityGradientE4); }
-TEST_F(SeedE4, ResidualDipoleMaximum) { expect_in_band(r().magnetic, seed001::kMaxResidualDipoleE4); }
-TEST_F(SeedE4, DragMaximum) { expect_in_band(r().drag, seed001::kMaxDragE4); }
-TEST_F(SeedE4, RadiationMaximum) { expect_in_band(r().radiation, seed001::kMaxRadiationE4); }
+// One test for the whole 10-orbit run: ctest starts each test in its own process, and the
+// run costs ~3 s under the sanitisers.
+TEST(SeedE4, TenOrbitsFromRest) {
+  const E4Result r = run_e4(true);
+  EXPECT_NEAR(r.period, 5840.0, 5.0);  // "10 orbits" of the ~5840 s AAUSAT-II orbit
 
-TEST_F(SeedE4, UncontrolledSatelliteTumblesSlowly) {
+  // §4.5 / Fig. E.5: 18 000 … 48 000 nT at 630 km (IGRF). The centred dipole reaches
+  // 2·|g1|·(a/r)³ = 44 790 nT on its axis — about 7 % below the seed's maximum (documented).
+  EXPECT_GT(r.b_max, 43000e-9);
+  EXPECT_LT(r.b_max, 44800e-9);
+
+  // App. E.4 maxima over the 10 orbits, band 50–110 %.
+  expect_in_band("gravity gradient", r.gg, seed001::kMaxGravityGradientE4);
+  expect_in_band("residual dipole", r.magnetic, seed001::kMaxResidualDipoleE4);
+  expect_in_band("drag", r.drag, seed001::kMaxDragE4);
+  expect_in_band("radiation", r.radiation, seed001::kMaxRadiationE4);
+
   // E.4: starting at rest the rate "varies slightly" and the attitude wanders over ±180°.
   // Bound: the residual dipole is a compass needle; from rest its swing reaches at most
   // ω = √(4 m |B|max / I_min) = √(4 · 0.001 · 44.8e-6 / 0.0017) = 0.59 deg/s in a static field,
   // plus twice the orbital rate 2n = 0.12 deg/s for the turning field direction: 0.71 deg/s.
-  const double bound = std::sqrt(4.0 * seed001::kResidualDipole * r().b_max / 0.0017) +
-                       2.0 * 2.0 * math::kPi<double> / r().period;
-  EXPECT_LT(r().rate, bound);
-  EXPECT_GT(math::rad2deg(r().rate), 0.1);             // it does tumble ...
-  EXPECT_GT(math::rad2deg(r().turned), 90.0);          // ... through large angles
+  const double bound = std::sqrt(4.0 * seed001::kResidualDipole * r.b_max / 0.0017) +
+                       2.0 * 2.0 * math::kPi<double> / r.period;
+  EXPECT_LT(r.rate, bound) << "max rate " << math::rad2deg(r.rate) << " deg/s";
+  EXPECT_GT(math::rad2deg(r.rate), 0.1);     // it does tumble ...
+  EXPECT_GT(math::rad2deg(r.turned), 90.0);  // ... through large angles
 }
 
 TEST(SeedE4NoDisturbances, AttitudeDoesNotChange) {
