@@ -105,71 +105,76 @@ Status ReassemblerCore::push(const hal::CanFrame& f, std::uint64_t now_us, Packe
 }
 
 Status ReassemblerCore::push_v1(const hal::CanFrame& f, std::uint64_t now_us, Packet& out) {
+  return cfp1::type(f.id) == 0u ? begin_v1(f, now_us, out) : more_v1(f, out);
+}
+
+Status ReassemblerCore::begin_v1(const hal::CanFrame& f, std::uint64_t now_us, Packet& out) {
   const std::uint32_t key = f.id & cfp1::kConnMask;
   const std::uint32_t remain = cfp1::remain(f.id);
-  if (cfp1::type(f.id) == 0u) {  // BEGIN
-    if (f.dlc < cfp1::kBeginOverhead) {
-      RxSlot* old = find(key);
-      if (old != nullptr) {
-        return discard(*old, Status::InvalidArgument);
-      }
-      ++c_.frame_errors;
-      return Status::InvalidArgument;
+  if (f.dlc < cfp1::kBeginOverhead) {
+    RxSlot* old = find(key);
+    if (old != nullptr) {
+      return discard(*old, Status::InvalidArgument);
     }
-    RxSlot* s = begin_slot(key, now_us);
-    if (s == nullptr) {
-      return Status::NoResource;
-    }
-    s->pkt.id = read_header(f.data, Version::V1);
-    const std::uint16_t len = load_be16(f.data + 4);
-    if (len > kMtu) {
-      return discard(*s, Status::OutOfRange);
-    }
-    if (remain + 1u != cfp1::frame_count(len)) {
-      return discard(*s, Status::InvalidArgument);  // remain inconsistent with length
-    }
-    const std::size_t first = len < 2u ? len : 2u;
-    if (f.dlc != cfp1::kBeginOverhead + first) {
-      return discard(*s, f.dlc > cfp1::kBeginOverhead + first ? Status::OutOfRange
-                                                               : Status::InvalidArgument);
-    }
-    s->pkt.length = len;
-    s->last_index = static_cast<std::uint8_t>(remain);
-    std::memcpy(s->pkt.data, f.data + cfp1::kBeginOverhead, first);
-    s->got_mask = 1u;
-    return remain == 0u ? deliver(*s, out) : Status::NotReady;
+    ++c_.frame_errors;
+    return Status::InvalidArgument;
   }
-  {  // MORE
-    RxSlot* s = find(key);
-    if (s == nullptr) {
-      ++c_.frame_errors;  // orphan: BEGIN lost, refused, or packet already dropped
-      return Status::InvalidArgument;
-    }
-    if (remain >= s->last_index) {
+  RxSlot* s = begin_slot(key, now_us);
+  if (s == nullptr) {
+    return Status::NoResource;
+  }
+  s->pkt.id = read_header(f.data, Version::V1);
+  const std::uint16_t len = load_be16(f.data + 4);
+  if (len > kMtu) {
+    return discard(*s, Status::OutOfRange);
+  }
+  if (remain + 1u != cfp1::frame_count(len)) {
+    return discard(*s, Status::InvalidArgument);  // remain inconsistent with length
+  }
+  const std::size_t first = len < 2u ? len : 2u;
+  if (f.dlc != cfp1::kBeginOverhead + first) {
+    return discard(*s, f.dlc > cfp1::kBeginOverhead + first ? Status::OutOfRange
+                                                             : Status::InvalidArgument);
+  }
+  s->pkt.length = len;
+  s->last_index = static_cast<std::uint8_t>(remain);
+  std::memcpy(s->pkt.data, f.data + cfp1::kBeginOverhead, first);
+  s->got_mask = 1u;
+  return remain == 0u ? deliver(*s, out) : Status::NotReady;
+}
+
+// MORE frames are placed by their index (BEGIN remain - remain), so order does not matter.
+Status ReassemblerCore::more_v1(const hal::CanFrame& f, Packet& out) {
+  const std::uint32_t remain = cfp1::remain(f.id);
+  RxSlot* s = find(f.id & cfp1::kConnMask);
+  if (s == nullptr) {
+    ++c_.frame_errors;  // orphan: BEGIN lost, refused, or packet already dropped
+    return Status::InvalidArgument;
+  }
+  if (remain >= s->last_index) {
+    return discard(*s, Status::InvalidArgument);
+  }
+  const std::size_t k = s->last_index - remain;  // 1..last_index
+  const std::size_t offset = 2u + 8u * (k - 1u);
+  const std::size_t left = s->pkt.length - offset;
+  const std::size_t expect = left < 8u ? left : 8u;
+  if (f.dlc != expect) {
+    return discard(*s, f.dlc > expect ? Status::OutOfRange : Status::InvalidArgument);
+  }
+  const std::uint64_t bit = std::uint64_t{1} << k;
+  if ((s->got_mask & bit) != 0u) {
+    // Repeated frame: harmless if identical (same index, same bytes), fatal otherwise.
+    if (std::memcmp(s->pkt.data + offset, f.data, expect) != 0) {
       return discard(*s, Status::InvalidArgument);
     }
-    const std::size_t k = s->last_index - remain;  // 1..last_index
-    const std::size_t offset = 2u + 8u * (k - 1u);
-    const std::size_t left = s->pkt.length - offset;
-    const std::size_t expect = left < 8u ? left : 8u;
-    if (f.dlc != expect) {
-      return discard(*s, f.dlc > expect ? Status::OutOfRange : Status::InvalidArgument);
-    }
-    const std::uint64_t bit = std::uint64_t{1} << k;
-    if ((s->got_mask & bit) != 0u) {
-      // Repeated frame: harmless if identical (same index, same bytes), fatal otherwise.
-      if (std::memcmp(s->pkt.data + offset, f.data, expect) != 0) {
-        return discard(*s, Status::InvalidArgument);
-      }
-      return Status::NotReady;
-    }
-    std::memcpy(s->pkt.data + offset, f.data, expect);
-    s->got_mask |= bit;
-    if (s->got_mask != ((std::uint64_t{1} << (s->last_index + 1u)) - 1u)) {
-      return Status::NotReady;
-    }
-    return deliver(*s, out);
+    return Status::NotReady;
   }
+  std::memcpy(s->pkt.data + offset, f.data, expect);
+  s->got_mask |= bit;
+  if (s->got_mask != ((std::uint64_t{1} << (s->last_index + 1u)) - 1u)) {
+    return Status::NotReady;
+  }
+  return deliver(*s, out);
 }
 
 Status ReassemblerCore::push_v2(const hal::CanFrame& f, std::uint64_t now_us, Packet& out) {

@@ -50,6 +50,8 @@ class ReassemblerCore {
 
  private:
   Status push_v1(const hal::CanFrame& f, std::uint64_t now_us, Packet& out);
+  Status begin_v1(const hal::CanFrame& f, std::uint64_t now_us, Packet& out);
+  Status more_v1(const hal::CanFrame& f, Packet& out);
   Status push_v2(const hal::CanFrame& f, std::uint64_t now_us, Packet& out);
   RxSlot* find(std::uint32_t key);
   RxSlot* begin_slot(std::uint32_t key, std::uint64_t now_us);
