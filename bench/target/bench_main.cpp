@@ -12,6 +12,7 @@ extern "C" int board_entry() {
   adcs::bench::run_fixed_kernels(bench);
 #if defined(ADCS_BOARD_ADCS2)
   adcs::bench::run_quaternion_kernels(bench);
+  adcs::bench::run_model_kernels(bench, console);
 #endif
   console.print("BENCH_DONE\n");
   return 0;

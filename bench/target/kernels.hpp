@@ -5,4 +5,6 @@
 namespace adcs::bench {
 void run_fixed_kernels(TargetBench& b);       //!< both boards
 void run_quaternion_kernels(TargetBench& b);  //!< ADCS2
+/// SGP4, IGRF (deg 10 float, deg 13), Sun, eclipse (ADCS2; ADCS1 is float-free and has no models).
+void run_model_kernels(TargetBench& b, hal::Console& out);
 }  // namespace adcs::bench
