@@ -19,3 +19,11 @@ endforeach()
 add_test(NAME image.adcs1.refuses_float
          COMMAND ${_chk} must-fail-link ${_b}/adcs1 neg_uses_float "floating point on ADCS1")
 set_tests_properties(image.adcs1.refuses_float PROPERTIES RESOURCE_LOCK build_adcs1)
+# SGP4 on ADCS2 under QEMU vs the host build of the same source (tests/target/models), <= 1e-6 km.
+add_executable(sgp4_check_host ${PROJECT_SOURCE_DIR}/tests/target/models/sgp4_host.cpp
+               ${PROJECT_SOURCE_DIR}/tests/target/models/sgp4_cases.cpp)
+adcs_host_flags(sgp4_check_host)
+target_link_libraries(sgp4_check_host PRIVATE adcs_est_sgp4 adcs_hal_host)
+add_test(NAME qemu.adcs2.sgp4_matches_host
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/sgp4_qemu_check.sh
+                 ${_b}/adcs2/tests/target/sgp4_check.elf $<TARGET_FILE:sgp4_check_host>)

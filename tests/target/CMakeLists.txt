@@ -11,3 +11,9 @@ endif()
 foreach(neg uses_new uses_float fails_selftest)
   adcs_board_image(neg_${neg} EXCLUDE_FROM_ALL SOURCES negative/${neg}.cpp ${_main} LIBS ${_app})
 endforeach()
+
+# SGP4 host-vs-board check (ADCS2 only; ADCS1 has no float): scripts/sgp4_qemu_check.sh runs
+# it under QEMU and compares with the host build of the same source (tests/qemu).
+if(ADCS_BOARD STREQUAL "adcs2")
+  adcs_board_image(sgp4_check SOURCES models/sgp4_target.cpp models/sgp4_cases.cpp LIBS adcs_est_sgp4)
+endif()
