@@ -1,2 +1,7 @@
 add_subdirectory(truth)
 add_subdirectory(cli)
+add_subdirectory(devices)
+add_subdirectory(env)
+add_subdirectory(scenario)
+add_subdirectory(runner)
+add_subdirectory(app)
