@@ -5,7 +5,7 @@ ADCS_PKGS_BUILD="cmake ninja-build g++ clang libclang-rt-14-dev clang-tidy cppch
 ADCS_PKGS_LIBS="libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev"
 ADCS_PKGS_TARGET="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"
 ADCS_PKGS_PY="python3 python3-matplotlib python3-numpy python3-sgp4 python3-erfa"
-ADCS_PKGS_CAN="can-utils"
+ADCS_PKGS_CAN="can-utils qemu-system-x86 busybox-static cpio iproute2"
 ADCS_PKGS="$ADCS_PKGS_BUILD $ADCS_PKGS_LIBS $ADCS_PKGS_TARGET $ADCS_PKGS_PY $ADCS_PKGS_CAN"
 
 die() { # message, hint
