@@ -1,0 +1,5 @@
+#include <cstdio>
+int main() {
+  std::fputs("adcs_montecarlo: not implemented yet\n", stderr);
+  return 2;
+}

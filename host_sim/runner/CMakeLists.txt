@@ -1,0 +1,13 @@
+# Lockstep runner: physics (truth + environment) and the firmware nodes on a simulated clock;
+# CSV log, summary.json (host only).
+find_package(nlohmann_json 3 REQUIRED)
+add_library(adcs_sim_runner STATIC
+  firmware_node.cpp
+  csv_log.cpp
+  runner.cpp
+)
+adcs_host_flags(adcs_sim_runner)
+target_include_directories(adcs_sim_runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(adcs_sim_runner PUBLIC adcs_sim_scenario adcs_sim_env adcs_sim_truth
+                      adcs_fw_adcs1 adcs_fw_adcs2 nlohmann_json::nlohmann_json)
+target_compile_options(adcs_sim_runner PRIVATE $<$<CONFIG:Debug>:-O2>)

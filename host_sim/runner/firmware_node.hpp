@@ -1,0 +1,30 @@
+// One firmware board (ADCS1 or ADCS2 application) run by the simulator on its own simulated
+// clock. The runner advances board time in lockstep with the physics; the board runs the
+// same application code as the images (firmware/adcs1, firmware/adcs2).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "common/core/stamped.hpp"
+#include "host_sim/scenario/scenario.hpp"
+
+namespace adcs::sim {
+
+class FirmwareNode {
+ public:
+  virtual ~FirmwareNode() = default;
+  virtual const char* name() const = 0;
+  /// Sets the board clock to t_us and runs one pass of the main loop (due slots).
+  virtual void poll_at(TimeUs t_us) = 0;
+  /// Operating mode name ("none" until firmware modes exist, issue F).
+  virtual const char* mode() const { return "none"; }
+  /// [mW] board electronics power (processor, transceiver, sensors), not the coils.
+  virtual double board_power_mW() const = 0;
+  virtual std::uint32_t control_cycles() const = 0;
+};
+
+/// "adcs1" or "adcs2"; throws std::invalid_argument otherwise.
+std::unique_ptr<FirmwareNode> make_firmware_node(const std::string& board, const Scenario& s);
+
+}  // namespace adcs::sim

@@ -1,0 +1,91 @@
+// A simulation scenario: everything a run needs, read from a TOML file (docs/SCENARIOS.md
+// documents every key). load_scenario() applies --set overrides and, for a Monte Carlo run,
+// the dispersions; every unknown key is an error naming file, line and key.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/math/quaternion.hpp"
+#include "common/math/types.hpp"
+#include "host_sim/env/environment_model.hpp"
+#include "host_sim/truth/rigid_body.hpp"
+#include "host_sim/truth/spacecraft_config.hpp"
+
+namespace adcs::sim {
+
+/// Sensor error parameters (consumed by the device models; recorded in the summary).
+struct SensorErrors {
+  math::Vec3d mag_bias_nT = math::Vec3d::Zero();  //!< [nT] magnetometer bias, B axes
+  double mag_noise_nT = 0.0;                      //!< [nT] white noise 1σ per axis
+  math::Vec3d mag_misalignment_deg = math::Vec3d::Zero();  //!< [deg] small rotation (rot. vector)
+  math::Vec3d gyro_bias_deg_s = math::Vec3d::Zero();       //!< [deg/s]
+  double gyro_noise_deg_s = 0.0;                           //!< [deg/s] 1σ (seed 001 §4.6.3: 0.2)
+  double sun_noise_deg = 0.0;                              //!< [deg] 1σ (seed 001 §4.6.2: 3.33)
+};
+
+struct ActuatorErrors {
+  double coil_temp_C = 30.0;                      //!< [°C] coil temperature (resistance)
+  math::Vec3d dipole_scale = math::Vec3d::Ones(); //!< [-] per-axis dipole scale factor
+};
+
+/// Placeholder fault entry ([[faults]] in the scenario): recorded, not yet injected.
+struct Fault {
+  double t_s = 0.0;     //!< [s] injection time
+  std::string kind;     //!< e.g. "coil_open", "sensor_stuck"
+  std::string target;   //!< e.g. "coil.x.air_a"
+  double value = 0.0;
+};
+
+/// One [[dispersions]] entry.
+struct Dispersion {
+  std::string key;      //!< dotted scenario key it perturbs
+  std::string dist;     //!< "uniform" (value = U(min, max) per element), "normal" (nominal +
+                        //!< N(0, sigma)), "attitude" (uniformly random unit quaternion)
+  double min = 0.0, max = 0.0, sigma = 0.0;
+};
+
+struct Scenario {
+  std::string file;                 //!< scenario file path as given
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 1;
+  double duration_s = 5830.0;       //!< [s]
+  double control_period_s = 0.1;    //!< [s] physics/firmware lockstep period (fixed by firmware)
+  std::vector<std::string> boards;  //!< "adcs1", "adcs2"
+  double realtime_factor = 0.0;     //!< 0: as fast as possible; 1: wall clock; k: k× wall clock
+  EnvConfig env;
+  SpacecraftConfig spacecraft;
+  std::string spacecraft_preset = "aausat3";
+  math::Vec3d inertia_error = math::Vec3d::Zero();  //!< [-] relative error of the truth J diagonal
+  IntegratorSettings integrator;
+  math::Quatd q_BN;
+  math::Vec3d omega_BN_B = math::Vec3d::Zero();     //!< [rad/s]
+  SensorErrors sensors;
+  ActuatorErrors actuators;
+  std::vector<Fault> faults;
+  double adcs1_board_mW = 57.0;   //!< [mW] ADCS1 electronics, seed 001 Table H.9 "Standby"
+  double adcs2_board_mW = 395.0;  //!< [mW] ADCS2 electronics, seed 001 Table H.9 "Standby"
+  // outputs
+  std::string out_dir = "out/sim";
+  bool write_log = true;
+  double log_period_s = 1.0;      //!< [s] CSV row period (multiple of the control period)
+  bool plots = true;
+  std::vector<Dispersion> dispersions;
+  std::vector<std::pair<std::string, std::string>> dispersed;  //!< key, TOML value (MC runs)
+};
+
+struct LoadOptions {
+  std::vector<std::string> overrides;  //!< "path.key=value", applied in order
+  bool disperse = false;               //!< apply the dispersions with dispersion_seed
+  std::uint64_t dispersion_seed = 0;
+};
+
+/// Reads, overrides, disperses and validates a scenario. Throws ScenarioError.
+Scenario load_scenario(const std::string& path, const LoadOptions& options = LoadOptions{});
+
+/// Physical truth inertia = nominal with the declared error: J_ii (1 + e_i), off-diagonal
+/// J_ij sqrt((1 + e_i)(1 + e_j)) (a diagonal scaling D J D, D = diag(sqrt(1 + e))).
+math::Mat3d truth_inertia(const Scenario& s);
+
+}  // namespace adcs::sim
