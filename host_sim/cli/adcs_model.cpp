@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    nlohmann::json out;
+    nlohmann::ordered_json out;
     if (c_sgp4->parsed()) {
       out = run_sgp4(sgp4);
     } else if (c_igrf->parsed()) {

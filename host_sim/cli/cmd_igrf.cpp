@@ -29,7 +29,7 @@ CLI::App* add_igrf_command(CLI::App& app, IgrfOptions& o) {
   return c;
 }
 
-nlohmann::json run_igrf(const IgrfOptions& o) {
+nlohmann::ordered_json run_igrf(const IgrfOptions& o) {
   const bool geocentric = (*o.colat) || (*o.radius);
   const bool geodetic = (*o.lat) || (*o.alt);
   if (geocentric == geodetic) {
@@ -58,7 +58,7 @@ nlohmann::json run_igrf(const IgrfOptions& o) {
     q.c = require_finite(o.alt_km, "--alt-km") * 1e3;
   }
   const auto b = igrf_field_nT(q, o.max_degree, o.precision == "float");
-  return nlohmann::json{{"x_nT", b[0]},
+  return nlohmann::ordered_json{{"x_nT", b[0]},
                         {"y_nT", b[1]},
                         {"z_nT", b[2]},
                         {"frame", q.geodetic ? "geodetic_ned" : "geocentric_ned"},

@@ -30,11 +30,11 @@ CLI::App* add_sgp4_command(CLI::App& app, Sgp4Options& o) {
 
 namespace {
 
-nlohmann::json vec_json(const math::Vec3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::ordered_json vec_json(const math::Vec3d& v) { return nlohmann::ordered_json::array({v.x(), v.y(), v.z()}); }
 
 }  // namespace
 
-nlohmann::json run_sgp4(const Sgp4Options& o) {
+nlohmann::ordered_json run_sgp4(const Sgp4Options& o) {
   est::Tle tle;
   const est::TleParseResult p = est::parse_tle(o.line1.c_str(), o.line2.c_str(), tle);
   if (!p.ok()) {
@@ -47,24 +47,24 @@ nlohmann::json run_sgp4(const Sgp4Options& o) {
     throw ModelError(std::string("SGP4 cannot propagate this TLE: ") + est::to_string(ie) +
                      " (code " + std::to_string(static_cast<int>(ie)) + ")");
   }
-  nlohmann::json results = nlohmann::json::array();
+  nlohmann::ordered_json results = nlohmann::ordered_json::array();
   for (double t : o.tsince_min) {
     require_finite(t, "--tsince");
     math::Vec3d r_km = math::Vec3d::Constant(std::numeric_limits<double>::quiet_NaN());
     math::Vec3d v_km_s = r_km;
     const est::Sgp4Error e = sgp4.propagate(t, r_km, v_km_s);
-    nlohmann::json row;
+    nlohmann::ordered_json row;
     row["tsince_min"] = t;
     const bool written = e == est::Sgp4Error::None || e == est::Sgp4Error::Decayed;
-    row["r_km"] = written ? vec_json(r_km) : nlohmann::json(nullptr);
-    row["v_km_s"] = written ? vec_json(v_km_s) : nlohmann::json(nullptr);
+    row["r_km"] = written ? vec_json(r_km) : nlohmann::ordered_json(nullptr);
+    row["v_km_s"] = written ? vec_json(v_km_s) : nlohmann::ordered_json(nullptr);
     row["error"] = static_cast<int>(e);
     if (e != est::Sgp4Error::None) {
       row["error_text"] = est::to_string(e);
     }
     results.push_back(row);
   }
-  return nlohmann::json{{"results", results}};
+  return nlohmann::ordered_json{{"results", results}};
 }
 
 }  // namespace adcs::cli

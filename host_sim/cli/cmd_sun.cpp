@@ -30,9 +30,9 @@ CLI::App* add_sun_command(CLI::App& app, SunOptions& o) {
   return c;
 }
 
-nlohmann::json run_sun(const SunOptions& o) {
+nlohmann::ordered_json run_sun(const SunOptions& o) {
   const est::SunVector s = est::sun_N(jd_tt_from_iso_utc(o.utc));
-  return nlohmann::json{{"sHat_N", {s.sHat.x(), s.sHat.y(), s.sHat.z()}},
+  return nlohmann::ordered_json{{"sHat_N", {s.sHat.x(), s.sHat.y(), s.sHat.z()}},
                         {"distance_km", s.dist_km},
                         {"frame", "TEME"}};
 }
@@ -54,7 +54,7 @@ CLI::App* add_eclipse_command(CLI::App& app, EclipseOptions& o) {
   return c;
 }
 
-nlohmann::json run_eclipse(const EclipseOptions& o) {
+nlohmann::ordered_json run_eclipse(const EclipseOptions& o) {
   const std::vector<double> r = require_vec3(o.r_km, "--r-km");
   const est::SunVector s = est::sun_N(jd_tt_from_iso_utc(o.utc));
   const math::Vec3d r_N_km(r[0], r[1], r[2]);
@@ -63,7 +63,7 @@ nlohmann::json run_eclipse(const EclipseOptions& o) {
     throw UsageError("--r-km: the position must be outside the Earth (|r| > 6378.137 km)");
   }
   const est::Shadow st = il.value().state;
-  return nlohmann::json{{"umbra", st == est::Shadow::Umbra},
+  return nlohmann::ordered_json{{"umbra", st == est::Shadow::Umbra},
                         {"penumbra", st == est::Shadow::Penumbra},
                         {"illuminated_fraction", il.value().fraction},
                         {"state", shadow_name(st)},

@@ -14,7 +14,7 @@ struct Sgp4Options {
   std::vector<double> tsince_min;
 };
 CLI::App* add_sgp4_command(CLI::App& app, Sgp4Options& o);
-nlohmann::json run_sgp4(const Sgp4Options& o);
+nlohmann::ordered_json run_sgp4(const Sgp4Options& o);
 
 struct IgrfOptions {
   double year = 0.0;
@@ -26,19 +26,19 @@ struct IgrfOptions {
   CLI::Option *colat = nullptr, *radius = nullptr, *lat = nullptr, *alt = nullptr, *lon = nullptr;
 };
 CLI::App* add_igrf_command(CLI::App& app, IgrfOptions& o);
-nlohmann::json run_igrf(const IgrfOptions& o);
+nlohmann::ordered_json run_igrf(const IgrfOptions& o);
 
 struct SunOptions {
   std::string utc;
 };
 CLI::App* add_sun_command(CLI::App& app, SunOptions& o);
-nlohmann::json run_sun(const SunOptions& o);
+nlohmann::ordered_json run_sun(const SunOptions& o);
 
 struct EclipseOptions {
   std::string utc;
   std::vector<double> r_km;
 };
 CLI::App* add_eclipse_command(CLI::App& app, EclipseOptions& o);
-nlohmann::json run_eclipse(const EclipseOptions& o);
+nlohmann::ordered_json run_eclipse(const EclipseOptions& o);
 
 }  // namespace adcs::cli
