@@ -26,7 +26,6 @@ Mat3<T> skew(const Vec3<T>& a) {
   return m;
 }
 
-// NOLINTNEXTLINE(bugprone-dynamic-static-initializers): constexpr is constant-initialised (clang-tidy 14 false positive on variable templates)
 template <class T> constexpr T kPi = T(3.14159265358979323846264338327950288);
 template <class T> constexpr T deg2rad(T deg) { return deg * (kPi<T> / T(180)); }
 template <class T> constexpr T rad2deg(T rad) { return rad * (T(180) / kPi<T>); }
