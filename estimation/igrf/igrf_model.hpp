@@ -37,9 +37,7 @@ class IgrfModel {
   static_assert(N >= 1 && N <= igrf14::kMaxDegree, "IGRF-14 has degrees 1..13");
 
  public:
-  // NOLINTNEXTLINE(bugprone-dynamic-static-initializers): constexpr; clang-tidy 14 misfires in templates
   static constexpr int kDegree = N;
-  // NOLINTNEXTLINE(bugprone-dynamic-static-initializers): as above
   static constexpr int kSize = (N + 1) * (N + 2) / 2;  //!< triangular (n, m) slots
 
   /// Interpolate g, h to a decimal year in [1900, 2030] (linear between 5-year epochs; after

@@ -30,7 +30,6 @@ constexpr int tri(int n, int m) { return n * (n + 1) / 2 + m; }
 
 template <class T, int N>
 struct SchmidtRecurrence {
-  // NOLINTNEXTLINE(bugprone-dynamic-static-initializers): constexpr; clang-tidy 14 misfires in templates
   static constexpr int kSize = (N + 1) * (N + 2) / 2;
   T a[kSize]{};     //!< a(n,m), 0 for n <= m
   T b[kSize]{};     //!< b(n,m), 0 for n <= m
