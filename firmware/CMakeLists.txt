@@ -9,9 +9,9 @@ adcs_flight_library(adcs_fw_selftest_float common/selftest_float.cpp)
 target_link_libraries(adcs_fw_selftest_float PUBLIC adcs_fw_common)
 
 adcs_flight_library(adcs_fw_adcs1 adcs1/adcs1_app.cpp)
-target_link_libraries(adcs_fw_adcs1 PUBLIC adcs_fw_common)
+target_link_libraries(adcs_fw_adcs1 PUBLIC adcs_fw_common adcs_drivers adcs_bdot)
 adcs_flight_library(adcs_fw_adcs2 adcs2/adcs2_app.cpp)
-target_link_libraries(adcs_fw_adcs2 PUBLIC adcs_fw_common)
+target_link_libraries(adcs_fw_adcs2 PUBLIC adcs_fw_common adcs_drivers adcs_bdot)
 
 if(NOT ADCS_BOARD STREQUAL "host")
   include(AdcsImage)

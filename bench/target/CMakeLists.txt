@@ -2,6 +2,8 @@
 include(AdcsImage)
 set(_srcs bench_main.cpp bench_harness.cpp kernels_core.cpp)
 set(_libs adcs_common)
+list(APPEND _srcs kernels_bdot.cpp)
+list(APPEND _libs adcs_drivers adcs_bdot)
 if(ADCS_BOARD STREQUAL "adcs2")
   list(APPEND _srcs kernels_core_float.cpp kernels_models.cpp)
   list(APPEND _libs adcs_est_sgp4 adcs_est_igrf adcs_est_sun)

@@ -4,6 +4,8 @@
 
 namespace adcs::bench {
 void run_fixed_kernels(TargetBench& b);       //!< both boards
+/// Detumble chain: magnetometer decode + vote, B-dot step, scaling (QB both boards, float ADCS2).
+void run_bdot_kernels(TargetBench& b);
 void run_quaternion_kernels(TargetBench& b);  //!< ADCS2
 /// SGP4, IGRF (deg 10 float, deg 13), Sun, eclipse (ADCS2; ADCS1 is float-free and has no models).
 void run_model_kernels(TargetBench& b, hal::Console& out);

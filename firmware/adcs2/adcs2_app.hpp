@@ -1,24 +1,48 @@
 // ADCS2 application: full board (estimation, detumble, pointing; float, Cortex-M4F class).
-// Skeleton: the 10 Hz control slot and the 1 Hz estimation slot run on the shared
-// scheduler; estimation (B, G), detumble (D), pointing (H) and modes (F) plug into them.
+//   10 Hz control slot: magnetometers (two units, voted) -> Bdot<float> -> scale<float> ->
+//                       H-bridges; the arbitration line is raised while detumble drives the
+//                       coils and lowered when it stops (ADCS2 has priority, seed 001 §3.5.2)
+//   1 Hz estimation:    detumble-done bookkeeping now; estimation (issues B, G) later
+//   every poll():       H-bridge off edge and the magnetometer request in the window
+// Modes (F) and pointing (H) plug in later; set_detumble_enabled() is the mode flag for now.
 #pragma once
+#include "drivers/hbridge/arbitration.hpp"
 #include "firmware/common/board_app.hpp"
+#include "firmware/common/board_hardware.hpp"
+#include "firmware/common/detumble_chain.hpp"
+#include "firmware/common/null_hal.hpp"
 
 namespace adcs::fw {
 
 class Adcs2App {
  public:
-  explicit Adcs2App(hal::Clock& clock)
-      : core_(clock, {"estimation", &control_slot, &estimation_slot, this}) {}
+  using Chain = DetumbleChain<float>;
 
-  Status init() { return core_.init(); }
-  void poll() { core_.poll(); }
+  explicit Adcs2App(const BoardHardware& hw);
+  /// No devices (QEMU image, skeleton tests).
+  explicit Adcs2App(hal::Clock& clock);
+
+  Status init();
+  /// One main-loop pass: actuation edges, magnetometer request, due slots.
+  void poll() { poll_at(clock_.now_us()); }
+  /// Same with the time already read by the caller (board_main's loop).
+  void poll_at(TimeUs now_us);
+  void set_detumble_enabled(bool on);
+  bool detumble_enabled() const { return chain_.enabled(); }
+
   const AppCounters& counters() const { return core_.counters(); }
+  const DetumbleTelemetry& telemetry() const { return chain_.telemetry(); }
+  const Chain& detumble() const { return chain_; }
+  bool arbitration_held() const { return arb_.held(); }
 
  private:
   static void control_slot(void* self, TimeUs now_us);
   static void estimation_slot(void* self, TimeUs now_us);
 
+  NullBoard null_;
+  hal::Clock& clock_;
+  drivers::ArbitrationOwner arb_;
+  Chain chain_;
   BoardApp core_;
 };
 

@@ -10,8 +10,7 @@ Status BoardApp::init() {
   return scheduler_.add(slots_.slow_name, kSlowPeriodUs, kSlowOffsetUs, slots_.slow, slots_.ctx);
 }
 
-void BoardApp::poll() {
-  const TimeUs now = clock_.now_us();
+void BoardApp::poll_at(TimeUs now) {
   (void)scheduler_.run_due(now);
   if (now >= next_watchdog_check_us_) {
     next_watchdog_check_us_ = now + kWatchdogCheckUs;

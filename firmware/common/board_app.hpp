@@ -36,7 +36,9 @@ class BoardApp {
 
   Status init();
   /// One pass of the main loop: runs due slots, applies the watchdog policy.
-  void poll();
+  void poll() { poll_at(clock_.now_us()); }
+  /// Same with the time already read by the caller (one clock read per main-loop pass).
+  void poll_at(TimeUs now_us);
   const AppCounters& counters() const { return counters_; }
   AppCounters& counters() { return counters_; }
 

@@ -22,18 +22,21 @@ int board_main(const char* board, std::uint32_t cpu_hz, void (*run_selftests)(Se
     run_selftests(t);
     return t.finish(board) == 0 ? 0 : 1;
   }
-  hal::SysTickClock clock(cpu_hz);
-  App app(clock);
+  // Static storage, not the stack: the application object (about 1.4 KB on ADCS1 with the
+  // detumble chain) would take most of ADCS1's 2 KB stack. board_main() runs once per boot.
+  static hal::SysTickClock clock(cpu_hz);
+  static App app(clock);
   if (!ok(app.init())) {
     console.println("FATAL: application init failed");
     return 2;
   }
   const TimeUs stop_us = static_cast<TimeUs>(req.seconds) * 1000000U;
   for (;;) {
-    app.poll();
-    if (req.mode == BootMode::Run && clock.now_us() >= stop_us) {
+    const TimeUs now = clock.now_us();  // one read decides both: no slot runs at/after stop
+    if (req.mode == BootMode::Run && now >= stop_us) {
       break;
     }
+    app.poll_at(now);
   }
   console.print(board);
   console.print(" run: control_cycles=");

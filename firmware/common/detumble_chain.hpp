@@ -1,0 +1,154 @@
+// The detumble chain of one board, per 100 ms control period (seed 001 §3.4.3, §7; docs/BDOT.md):
+//
+//   service(now) (every main-loop pass): H-bridge off edge at t_a + on_time; in the
+//       measurement window (coils quiet) send "post mag data" to both magnetometers
+//   control(now) (10 Hz slot, = t_a of the next period):
+//       read both magnetometers -> vote -> counts to B-dot units -> Bdot<S>::step()
+//       -> scale<S>() -> H-bridge apply() (coils on for on_time) — or coils off when
+//       detumble is disabled or the actuators are not ours (arbitration)
+//   housekeeping(now) (1 Hz slot): detumble-done state and fault snapshot
+//
+// S = control::bdot::QB on ADCS1 (integer only), float on ADCS2. The first period has no
+// sample (nothing was requested yet): B-dot counts one "missing" sample and commands zero.
+#pragma once
+#include <cstdint>
+#include <type_traits>
+
+#include "control/bdot/bdot.hpp"
+#include "control/bdot/scaling.hpp"
+#include "drivers/hbridge/hbridge.hpp"
+#include "drivers/magnetometer/hmc6343.hpp"
+#include "drivers/magnetometer/mag_units.hpp"
+#include "drivers/magnetometer/mag_voter.hpp"
+#include "firmware/common/board_hardware.hpp"
+
+namespace adcs::fw {
+
+/// Board-independent integer telemetry of the detumble chain (simulator log, later CAN).
+struct DetumbleTelemetry {
+  std::int32_t b_B_nT[3] = {0, 0, 0};   //!< [nT] voted field, body axes
+  TimeUs b_t_us = 0;                    //!< [us] sample time
+  bool b_valid = false;
+  drivers::MagVote vote = drivers::MagVote::kNone;
+  std::int32_t m_B_uAm2[3] = {0, 0, 0};  //!< [uA m²] commanded coil dipole (after B-dot)
+  bool m_valid = false;                  //!< false: held or zero (safe)
+  control::bdot::SampleVerdict verdict = control::bdot::SampleVerdict::kNotConfigured;
+  bool detumbled = false;                //!< detumble-done flag (hysteresis)
+  bool detumbled_valid = false;
+  std::uint32_t detumbled_seconds = 0;   //!< [s] consecutive housekeeping ticks with the flag
+  bool enabled = false;                  //!< detumble mode flag
+  bool actuators_allowed = false;        //!< last period: arbitration let us drive
+  std::uint32_t steps = 0;               //!< control periods run
+};
+
+template <class S>
+class DetumbleChain {
+ public:
+  using N = control::bdot::Num<S>;
+  static constexpr control::bdot::BdotConfig<S> kBdotConfig = control::bdot::BdotConfig<S>::designed();
+  static constexpr control::bdot::ScalingConfig<S> kScaling = control::bdot::ScalingConfig<S>::seed();
+
+  explicit DetumbleChain(const BoardHardware& hw)
+      : mag_{drivers::Hmc6343(hw.mag_bus[0], mag_config(hw, 0)), drivers::Hmc6343(hw.mag_bus[1], mag_config(hw, 1))},
+        hb_(hw.coils),
+        m_q26_(drivers::uT_per_count_q26(mag_config(hw, 0).lsb_nT)) {}
+
+  [[nodiscard]] Status init() {
+    hb_.init();
+    return bdot_.configure(kBdotConfig);
+  }
+
+  void set_enabled(bool on) { tm_.enabled = on; }
+  bool enabled() const { return tm_.enabled; }
+
+  /// Main-loop pass: actuation edges and the magnetometer request in the window.
+  void service(TimeUs now_us, bool allowed) {
+    if (hb_.service(now_us, allowed)) {
+      for (auto& m : mag_) {
+        (void)m.request(now_us);  // failures are counted by the driver; fetch sees no request
+      }
+    }
+  }
+
+  /// 10 Hz: sample -> vote -> B-dot -> scaling -> H-bridges.
+  void control(TimeUs now_us, bool allowed) {
+    const drivers::MagCounts a = mag_[0].fetch(now_us);
+    const drivers::MagCounts b = mag_[1].fetch(now_us);
+    const drivers::MagCounts v = voter_.vote(a, b);
+    control::bdot::MagSample<S> s{};
+    for (int i = 0; i < 3; ++i) {
+      s.b_B_uT[i] = to_uT(v.b_B[i]);
+    }
+    s.valid = v.valid;
+    out_ = bdot_.step(s, v.valid ? v.t_us : now_us);
+    const control::bdot::CoilCommand cmd = control::bdot::scale<S>(out_.m_B.value, kScaling);
+    drivers::CoilDrive d = drivers::to_drive(cmd);
+    if (!tm_.enabled) {
+      d.driver_enable_mask = 0;  // keep the period and window, drive nothing
+    }
+    hb_.apply(d, now_us, allowed);
+    record(v, allowed);
+  }
+
+  /// 1 Hz: detumble-done bookkeeping.
+  void housekeeping(TimeUs /*now_us*/) {
+    tm_.detumbled_seconds = (tm_.detumbled && tm_.detumbled_valid) ? tm_.detumbled_seconds + 1 : 0;
+  }
+
+  const DetumbleTelemetry& telemetry() const { return tm_; }
+  const control::bdot::BdotOutput<S>& last_output() const { return out_; }
+  const control::bdot::Bdot<S>& bdot() const { return bdot_; }
+  const drivers::Hmc6343& magnetometer(int unit) const { return mag_[unit]; }
+  const drivers::MagVoter& voter() const { return voter_; }
+  const drivers::HbridgeDriver& hbridge() const { return hb_; }
+
+ private:
+  static drivers::Hmc6343Config mag_config(const BoardHardware& hw, int unit) {
+    drivers::Hmc6343Config c{};
+    c.addr7 = hw.mag_addr7[unit];
+    return c;
+  }
+
+  typename N::Field to_uT(std::int32_t counts) const {
+    if constexpr (std::is_same_v<S, float>) {
+      return drivers::counts_to_uT(counts, mag_[0].config().lsb_nT);
+    } else {
+      return drivers::counts_to_uT_q16(counts, m_q26_);
+    }
+  }
+
+  static std::int32_t to_uAm2(typename N::Dipole m) {
+    if constexpr (std::is_same_v<S, float>) {
+      const float u = m * 1.0e6f;
+      return static_cast<std::int32_t>(u >= 0.0f ? u + 0.5f : u - 0.5f);
+    } else {
+      return static_cast<std::int32_t>(fixed::round_shift(std::int64_t{m.raw()} * 1000000, N::Dipole::kFracBits));
+    }
+  }
+
+  void record(const drivers::MagCounts& v, bool allowed) {
+    for (int i = 0; i < 3; ++i) {
+      tm_.b_B_nT[i] = drivers::counts_to_nT(v.b_B[i], mag_[0].config().lsb_nT);
+      tm_.m_B_uAm2[i] = to_uAm2(out_.m_B.value[i]);
+    }
+    tm_.b_t_us = v.t_us;
+    tm_.b_valid = v.valid;
+    tm_.vote = voter_.last_vote();
+    tm_.m_valid = out_.m_B.valid;
+    tm_.verdict = out_.verdict;
+    tm_.detumbled = out_.detumbled.value;
+    tm_.detumbled_valid = out_.detumbled.valid;
+    tm_.actuators_allowed = allowed;
+    ++tm_.steps;
+  }
+
+  drivers::Hmc6343 mag_[kMagUnits];
+  drivers::MagVoter voter_{};
+  drivers::HbridgeDriver hb_;
+  control::bdot::Bdot<S> bdot_{};
+  control::bdot::BdotOutput<S> out_{};
+  DetumbleTelemetry tm_{};
+  std::int64_t m_q26_;
+};
+
+}  // namespace adcs::fw
