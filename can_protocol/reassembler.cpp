@@ -89,6 +89,24 @@ Status ReassemblerCore::deliver(RxSlot& s, Packet& out) {
   return Status::Ok;
 }
 
+// A valid single-frame packet needs no slot, so it gets through while the pool is full
+// (e.g. a ping during a flood of first fragments). Like any BEGIN it ends a partial packet
+// with the same key.
+Status ReassemblerCore::single_frame(const hal::CanFrame& f, std::uint32_t key, const CspId& id,
+                                     Packet& out) {
+  RxSlot* old = find(key);
+  if (old != nullptr) {
+    old->used = false;
+    ++c_.drops;
+  }
+  const std::size_t off = version_ == Version::V1 ? cfp1::kBeginOverhead : cfp2::kBeginOverhead;
+  out.id = id;
+  out.length = static_cast<std::uint16_t>(f.dlc - off);
+  std::memcpy(out.data, f.data + off, out.length);
+  ++c_.rx_packets;
+  return Status::Ok;
+}
+
 Status ReassemblerCore::push(const hal::CanFrame& f, std::uint64_t now_us, Packet& out) {
   ++c_.rx_frames;
   if (f.dlc > 8u) {
@@ -119,12 +137,15 @@ Status ReassemblerCore::begin_v1(const hal::CanFrame& f, std::uint64_t now_us, P
     ++c_.frame_errors;
     return Status::InvalidArgument;
   }
+  const std::uint16_t len = load_be16(f.data + 4);
+  if (remain == 0u && len <= 2u && f.dlc == cfp1::kBeginOverhead + len) {
+    return single_frame(f, key, read_header(f.data, Version::V1), out);
+  }
   RxSlot* s = begin_slot(key, now_us);
   if (s == nullptr) {
     return Status::NoResource;
   }
   s->pkt.id = read_header(f.data, Version::V1);
-  const std::uint16_t len = load_be16(f.data + 4);
   if (len > kMtu) {
     return discard(*s, Status::OutOfRange);
   }
@@ -191,12 +212,15 @@ Status ReassemblerCore::push_v2(const hal::CanFrame& f, std::uint64_t now_us, Pa
       ++c_.frame_errors;
       return Status::InvalidArgument;
     }
+    const std::uint64_t word = (static_cast<std::uint64_t>(f.id >> cfp2::kDstShift) << 32) |
+                               load_be32(f.data);
+    if (is_end) {
+      return single_frame(f, key, unpack_v2(word), out);
+    }
     s = begin_slot(key, now_us);
     if (s == nullptr) {
       return Status::NoResource;
     }
-    const std::uint64_t word = (static_cast<std::uint64_t>(f.id >> cfp2::kDstShift) << 32) |
-                               load_be32(f.data);
     s->pkt.id = unpack_v2(word);
     s->next_fc = 1u;
     data_off = cfp2::kBeginOverhead;

@@ -57,6 +57,7 @@ class ReassemblerCore {
   RxSlot* begin_slot(std::uint32_t key, std::uint64_t now_us);
   Status discard(RxSlot& s, Status why);
   Status deliver(RxSlot& s, Packet& out);
+  Status single_frame(const hal::CanFrame& f, std::uint32_t key, const CspId& id, Packet& out);
 
   Version version_;
   RxSlot* slots_;

@@ -1,0 +1,1 @@
+# flood acceptance test (issue E): see flood_test.cpp
