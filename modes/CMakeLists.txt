@@ -1,1 +1,6 @@
-# modes: see README.md
+# modes/: mode machine (seed 001 §3.6), parameter store (App. H.2), FDI/supervisor (§6.7),
+# telecommand authentication. Pure logic; integer only in the parts ADCS1 uses. docs/MODES.md.
+adcs_flight_library(adcs_modes
+  mode_machine.cpp
+)
+target_link_libraries(adcs_modes PUBLIC adcs_common)
