@@ -1,5 +1,7 @@
 #include "drivers/magnetometer/hmc6343.hpp"
 
+#include <cstddef>
+
 namespace adcs::drivers {
 
 void Hmc6343::count_status(Status s) {
@@ -28,7 +30,7 @@ Status Hmc6343::request(TimeUs now_us) {
 
 void Hmc6343::decode(const std::uint8_t bytes[6], std::int16_t raw_S[3]) {
   for (int i = 0; i < 3; ++i) {
-    raw_S[i] = hmc6343::be16(bytes + 2 * i);
+    raw_S[i] = hmc6343::be16(&bytes[static_cast<std::size_t>(2 * i)]);
   }
 }
 

@@ -10,7 +10,7 @@
 
 namespace adcs::fw {
 
-class NackI2cMaster final : public hal::I2cMaster {
+class NackI2cMaster final : public hal::I2cMaster {  // NOLINT(cppcoreguidelines-virtual-class-destructor): final, static storage, never deleted via the base
  public:
   Status write(std::uint8_t, const std::uint8_t*, std::size_t) override { return Status::Io; }
   Status read(std::uint8_t, std::uint8_t*, std::size_t) override { return Status::Io; }
@@ -19,7 +19,7 @@ class NackI2cMaster final : public hal::I2cMaster {
   }
 };
 
-class LatchPwm final : public hal::PwmChannel {
+class LatchPwm final : public hal::PwmChannel {  // NOLINT(cppcoreguidelines-virtual-class-destructor): final, static storage, never deleted via the base
  public:
   Status set_duty(std::uint16_t d) override {
     if (d > kFullScale) {
@@ -34,7 +34,7 @@ class LatchPwm final : public hal::PwmChannel {
   std::uint16_t duty_ = kFullScale / 2;
 };
 
-class LatchGpio final : public hal::GpioPin {
+class LatchGpio final : public hal::GpioPin {  // NOLINT(cppcoreguidelines-virtual-class-destructor): final, static storage, never deleted via the base
  public:
   void write(bool high) override { level_ = high; }
   bool read() const override { return level_; }
