@@ -9,5 +9,5 @@ add_library(adcs_sim_runner STATIC
 adcs_host_flags(adcs_sim_runner)
 target_include_directories(adcs_sim_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(adcs_sim_runner PUBLIC adcs_sim_scenario adcs_sim_env adcs_sim_truth
-                      adcs_fw_adcs1 adcs_fw_adcs2 nlohmann_json::nlohmann_json)
+                      adcs_sim_devices adcs_fw_adcs1 adcs_fw_adcs2 nlohmann_json::nlohmann_json)
 target_compile_options(adcs_sim_runner PRIVATE $<$<CONFIG:Debug>:-O2>)

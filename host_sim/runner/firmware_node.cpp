@@ -4,7 +4,7 @@
 
 #include "firmware/adcs1/adcs1_app.hpp"
 #include "firmware/adcs2/adcs2_app.hpp"
-#include "host_sim/devices/sim_clock.hpp"
+#include "host_sim/scenario/random.hpp"
 
 namespace adcs::sim {
 namespace {
@@ -12,12 +12,14 @@ namespace {
 template <class App>
 class Node final : public FirmwareNode {
  public:
-  Node(const char* name, double power_mW) : name_(name), power_mW_(power_mW), app_(clock_) {
+  Node(const char* name, double power_mW, const SimBoardConfig& cfg, SimActuators& act)
+      : name_(name), power_mW_(power_mW), board_(cfg, act), app_(board_.clock()) {
     if (!ok(app_.init())) throw std::runtime_error(std::string(name) + ": init failed");
   }
   const char* name() const override { return name_; }
+  SimBoard& board() override { return board_; }
   void poll_at(TimeUs t_us) override {
-    clock_.set_time_us(t_us);
+    board_.set_time_us(t_us);
     app_.poll();
   }
   double board_power_mW() const override { return power_mW_; }
@@ -26,15 +28,33 @@ class Node final : public FirmwareNode {
  private:
   const char* name_;
   double power_mW_;
-  SimClock clock_;
+  SimBoard board_;
   App app_;
 };
 
 }  // namespace
 
-std::unique_ptr<FirmwareNode> make_firmware_node(const std::string& board, const Scenario& s) {
-  if (board == "adcs1") return std::make_unique<Node<fw::Adcs1App>>("adcs1", s.adcs1_board_mW);
-  if (board == "adcs2") return std::make_unique<Node<fw::Adcs2App>>("adcs2", s.adcs2_board_mW);
+SimBoardConfig board_config(int board, const Scenario& s) {
+  SimBoardConfig c = default_board_config(board, splitmix64(s.seed ^ (0x100u * static_cast<unsigned>(board))));
+  const SensorErrors& e = s.sensors;
+  const math::Mat3d mis =
+      math::to_dcm(math::from_rotation_vector<double>(e.mag_misalignment_deg * (M_PI / 180.0)));
+  for (MagnetometerParams& m : c.mag) {
+    m.dcm_SB = mis * m.dcm_SB;
+    m.bias_S = e.mag_bias_nT * 1e-9;
+    m.noise_angle_rad = e.mag_noise_deg * (M_PI / 180.0);
+    m.noise_sigma_T = e.mag_noise_nT * 1e-9;
+  }
+  c.gyro.bias_rad_s = e.gyro_bias_deg_s * (M_PI / 180.0);
+  c.gyro.white_sigma_rad_s = e.gyro_noise_deg_s * (M_PI / 180.0);
+  c.magnet_dipole_B = s.spacecraft.permanent_magnet_B;
+  return c;
+}
+
+std::unique_ptr<FirmwareNode> make_firmware_node(const std::string& board, const Scenario& s,
+                                                 SimActuators& act) {
+  if (board == "adcs1") return std::make_unique<Node<fw::Adcs1App>>("adcs1", s.adcs1_board_mW, board_config(1, s), act);
+  if (board == "adcs2") return std::make_unique<Node<fw::Adcs2App>>("adcs2", s.adcs2_board_mW, board_config(2, s), act);
   throw std::invalid_argument("unknown board '" + board + "'");
 }
 

@@ -1,12 +1,16 @@
-// One firmware board (ADCS1 or ADCS2 application) run by the simulator on its own simulated
-// clock. The runner advances board time in lockstep with the physics; the board runs the
-// same application code as the images (firmware/adcs1, firmware/adcs2).
+// One firmware board (ADCS1 or ADCS2 application) run by the simulator: the application
+// code of the images (firmware/adcs1, firmware/adcs2) on a SimBoard (host_sim/devices: HAL
+// objects backed by device models, sharing one SimActuators). The runner advances board time
+// in lockstep with the physics.
 #pragma once
 #include <cstdint>
 #include <memory>
 #include <string>
 
 #include "common/core/stamped.hpp"
+#include "host_sim/devices/device_truth.hpp"
+#include "host_sim/devices/sim_actuators.hpp"
+#include "host_sim/devices/sim_board.hpp"
 #include "host_sim/scenario/scenario.hpp"
 
 namespace adcs::sim {
@@ -15,6 +19,7 @@ class FirmwareNode {
  public:
   virtual ~FirmwareNode() = default;
   virtual const char* name() const = 0;
+  virtual SimBoard& board() = 0;
   /// Sets the board clock to t_us and runs one pass of the main loop (due slots).
   virtual void poll_at(TimeUs t_us) = 0;
   /// Operating mode name ("none" until firmware modes exist, issue F).
@@ -24,7 +29,11 @@ class FirmwareNode {
   virtual std::uint32_t control_cycles() const = 0;
 };
 
+/// SimBoard configuration of a board from the scenario's sensor errors; seed per board.
+SimBoardConfig board_config(int board, const Scenario& s);
+
 /// "adcs1" or "adcs2"; throws std::invalid_argument otherwise.
-std::unique_ptr<FirmwareNode> make_firmware_node(const std::string& board, const Scenario& s);
+std::unique_ptr<FirmwareNode> make_firmware_node(const std::string& board, const Scenario& s,
+                                                 SimActuators& actuators);
 
 }  // namespace adcs::sim

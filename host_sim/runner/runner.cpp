@@ -46,12 +46,29 @@ class Progress {
   double next_pct_ = 0.0;
 };
 
-/// Actuation until the device models (host_sim/devices SimActuators) are wired in: the
-/// firmware skeletons command nothing, so the coils are off.
-PeriodActuation idle_actuation(double period_s) {
+/// Actuation of one period from the coil models. SimActuators reports the window-average
+/// dipole, so the period is one segment holding that average (the torque of a constant
+/// dipole is linear in m, so this is exact for the period-average torque).
+PeriodActuation actuation(SimActuators& act, double period_s, const math::Vec3d& scale) {
+  const ActuatorOutput o = act.evaluate(period_s);
   PeriodActuation a;
-  a.segments.push_back({period_s, math::Vec3d::Zero()});
+  a.segments.push_back({period_s, o.dipole_B.cwiseProduct(scale)});
+  a.coil_power_W = o.coil_power_total_W;
+  a.driver_power_W = o.driver_power_total_W;
   return a;
+}
+
+DeviceTruth device_truth(double t, const math::Vec3d& b_B, const RigidBodyState& x,
+                         const math::Mat3d& dcm_BN, const EnvSample& es) {
+  DeviceTruth d;
+  d.t_s = t;
+  d.b_B = b_B;
+  d.omega_BN_B = x.omega_BN_B;
+  d.sHat_B = dcm_BN * es.env.sun_N;
+  d.illumination = es.env.illumination;
+  d.albedo_B = dcm_BN * es.albedo_N;
+  d.sun_irradiance = es.sun_irradiance;
+  return d;
 }
 
 }  // namespace
@@ -72,8 +89,11 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   x.q_BN = sc.q_BN;
   x.omega_BN_B = sc.omega_BN_B;
 
+  ActuatorConfig act_cfg = seed_actuator_config();
+  for (double& tc : act_cfg.coil_temp_C) tc = sc.actuators.coil_temp_C;
+  SimActuators actuators(act_cfg, 0.0);
   std::vector<std::unique_ptr<FirmwareNode>> nodes;
-  for (const std::string& b : sc.boards) nodes.push_back(make_firmware_node(b, sc));
+  for (const std::string& b : sc.boards) nodes.push_back(make_firmware_node(b, sc, actuators));
 
   std::unique_ptr<CsvLog> log;
   if (!opt.out_dir.empty() && opt.write_log) log = std::make_unique<CsvLog>(opt.out_dir + "/log.csv");
@@ -94,13 +114,15 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     const math::Vec3d b_B = dcm_BN * es.env.b_N;
 
     double board_mW = 0.0;
+    const DeviceTruth truth = device_truth(t, b_B, x, dcm_BN, es);
     for (auto& n : nodes) {
+      n->board().update_truth(truth);
       n->poll_at(t_us);
       n->poll_at(t_us + kSlowPhaseUs);
       board_mW += n->board_power_mW();
       mode = n->mode();
     }
-    const PeriodActuation act = idle_actuation(dt);
+    const PeriodActuation act = actuation(actuators, dt, sc.actuators.dipole_scale);
     const DisturbanceTorques dist = disturbance_torques(truth_cfg, x.q_BN, es.env);
     const math::Vec3d tau_dist = dist.total_B();
 

@@ -114,11 +114,11 @@ void read_initial(TomlReader& r, Scenario& s) {
 void read_devices(TomlReader& r, Scenario& s) {
   SensorErrors& m = s.sensors;
   m.mag_bias_nT = r.vec3("sensors.magnetometer_bias_nT", m.mag_bias_nT);
+  m.mag_noise_deg = r.number("sensors.magnetometer_noise_deg", m.mag_noise_deg);
   m.mag_noise_nT = r.number("sensors.magnetometer_noise_nT", m.mag_noise_nT);
   m.mag_misalignment_deg = r.vec3("sensors.magnetometer_misalignment_deg", m.mag_misalignment_deg);
   m.gyro_bias_deg_s = r.vec3("sensors.gyro_bias_deg_s", m.gyro_bias_deg_s);
   m.gyro_noise_deg_s = r.number("sensors.gyro_noise_deg_s", m.gyro_noise_deg_s);
-  m.sun_noise_deg = r.number("sensors.sun_noise_deg", m.sun_noise_deg);
   s.actuators.coil_temp_C = r.number("actuators.coil_temp_C", s.actuators.coil_temp_C);
   s.actuators.dipole_scale = r.vec3("actuators.dipole_scale", s.actuators.dipole_scale);
   s.adcs1_board_mW = r.number("power.adcs1_board_mW", s.adcs1_board_mW);

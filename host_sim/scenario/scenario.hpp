@@ -16,12 +16,12 @@ namespace adcs::sim {
 
 /// Sensor error parameters (consumed by the device models; recorded in the summary).
 struct SensorErrors {
-  math::Vec3d mag_bias_nT = math::Vec3d::Zero();  //!< [nT] magnetometer bias, B axes
-  double mag_noise_nT = 0.0;                      //!< [nT] white noise 1σ per axis
-  math::Vec3d mag_misalignment_deg = math::Vec3d::Zero();  //!< [deg] small rotation (rot. vector)
+  math::Vec3d mag_bias_nT = math::Vec3d::Zero();  //!< [nT] magnetometer bias, sensor axes
+  double mag_noise_deg = 3.0;                     //!< [deg] angular noise 1σ (seed 001 §4.6.1)
+  double mag_noise_nT = 0.0;                      //!< [nT] per-axis 1σ; > 0 replaces the angular noise
+  math::Vec3d mag_misalignment_deg = math::Vec3d::Zero();  //!< [deg] mounting rotation (rot. vector)
   math::Vec3d gyro_bias_deg_s = math::Vec3d::Zero();       //!< [deg/s]
-  double gyro_noise_deg_s = 0.0;                           //!< [deg/s] 1σ (seed 001 §4.6.3: 0.2)
-  double sun_noise_deg = 0.0;                              //!< [deg] 1σ (seed 001 §4.6.2: 3.33)
+  double gyro_noise_deg_s = 0.2;                           //!< [deg/s] 1σ (seed 001 §4.6.3)
 };
 
 struct ActuatorErrors {
