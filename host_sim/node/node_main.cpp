@@ -1,0 +1,145 @@
+// adcs_node (./adcs node): the host build of a board application as a bare CSP node on a
+// CAN backend (udp:PORT loopback bus or socketcan:IFACE), without physics. Runs the app's
+// 10 Hz / 1 Hz scheduler and answers the standard CSP services and the dictionary ports
+// until SIGINT/SIGTERM (exit 0) or a reboot/shutdown request (exit 0, or re-exec itself
+// with --on-reboot restart). Prints one "adcs_node: ready ..." line on stdout when it
+// listens. Exit 2: usage error or bus could not be opened.
+#include <poll.h>
+#include <sys/sysinfo.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "can_protocol/dictionary/dictionary_gen.hpp"
+#include "firmware/adcs1/adcs1_app.hpp"
+#include "firmware/adcs2/adcs2_app.hpp"
+#include "hal/host/can/can_backend.hpp"
+#include "hal/host/host_clock.hpp"
+#include "host_sim/node/node_core.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int /*sig*/) { g_stop = 1; }
+
+std::uint32_t host_memfree() {
+  struct sysinfo si {};
+  if (sysinfo(&si) != 0) {
+    return 0;
+  }
+  const unsigned long long b = static_cast<unsigned long long>(si.freeram) * si.mem_unit;
+  return b > 0xFFFFFFFFull ? 0xFFFFFFFFu : static_cast<std::uint32_t>(b);
+}
+
+struct Options {
+  std::string board;
+  std::string bus = "udp:47000";
+  int version = 2;
+  int address = -1;
+  std::string on_reboot = "exit";
+};
+
+const adcs::dict::NodeSpec* find_node(const std::string& name) {
+  for (const adcs::dict::NodeSpec& n : adcs::dict::kNodes) {
+    if (name == n.name && n.mask != 0u) {
+      return &n;
+    }
+  }
+  return nullptr;
+}
+
+template <class App>
+int run(const Options& o, const adcs::dict::NodeSpec& spec, char** argv) {
+  using adcs::csp::Version;
+  std::string err;
+  auto bus = adcs::hal::open_can_backend(o.bus, err);
+  if (!bus) {
+    std::fprintf(stderr, "adcs_node: cannot open bus '%s': %s\n", o.bus.c_str(), err.c_str());
+    return 2;
+  }
+  adcs::hal::HostClock clock;
+  App app(clock);
+  if (!adcs::ok(app.init())) {
+    std::fprintf(stderr, "adcs_node: %s app init failed\n", spec.name);
+    return 1;
+  }
+  adcs::csp::IdentInfo ident;
+  ident.hostname = spec.name;
+  ident.model = "adcs host node";
+  ident.revision = ADCS_FW_VERSION_STR;
+  ident.date = __DATE__;
+  ident.time = __TIME__;
+  ident.firmware_version = ADCS_FW_VERSION_NUM;
+  ident.dictionary_hash = adcs::dict::kDictionaryHash;
+  adcs::node::NodeConfig cfg;
+  cfg.version = o.version == 1 ? Version::V1 : Version::V2;
+  cfg.address = static_cast<std::uint16_t>(o.address >= 0 ? o.address : spec.address);
+  cfg.board_mask = spec.mask;
+  cfg.task_names = "main loop: csp poll, control 10 Hz, slow 1 Hz";
+  cfg.memfree = &host_memfree;
+  adcs::node::NodeCore node(*bus, cfg, ident);
+  if (!adcs::ok(node.init())) {
+    std::fprintf(stderr, "adcs_node: cannot bind the dictionary ports\n");
+    return 1;
+  }
+  node.set_app_counters(&app.counters());
+  std::printf("adcs_node: ready board=%s address=%u csp=v%d bus=%s dictionary=0x%08X\n", spec.name,
+              cfg.address, o.version, bus->describe().c_str(), adcs::dict::kDictionaryHash);
+  std::fflush(stdout);
+  while (g_stop == 0 && node.pending_request() == adcs::node::Request::None) {
+    pollfd pfd{bus->fd(), POLLIN, 0};
+    (void)::poll(&pfd, 1, 5);  // 5 ms: the 10 Hz slot is released on time, replies are prompt
+    node.step(clock.now_us());
+    app.poll();
+  }
+  const auto req = node.pending_request();
+  const auto& c = node.if_counters();
+  std::fprintf(stderr,
+               "adcs_node: %s: rx_packets=%u tx_packets=%u rx_frames=%u frame_errors=%u drops=%u "
+               "overflows=%u pool_exhausted=%u control_cycles=%u\n",
+               req == adcs::node::Request::Reboot     ? "reboot requested"
+               : req == adcs::node::Request::Shutdown ? "shutdown requested"
+                                                      : "stopped by signal",
+               c.rx_packets, c.tx_packets, c.rx_frames, c.frame_errors, c.drops, c.overflows,
+               c.pool_exhausted, app.counters().control_cycles);
+  if (req == adcs::node::Request::Reboot && o.on_reboot == "restart") {
+    bus.reset();  // free the bus slot before the new image joins
+    std::fprintf(stderr, "adcs_node: restarting\n");
+    ::execv("/proc/self/exe", argv);
+    std::perror("adcs_node: execv");
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App cli{"adcs_node: a board application as a bare CSP node (no physics)"};
+  cli.add_option("--board", o.board, "adcs1 or adcs2")->required()->check(CLI::IsMember({"adcs1", "adcs2"}));
+  cli.add_option("--bus", o.bus, "CAN backend: udp:PORT or socketcan:IFACE")->capture_default_str();
+  cli.add_option("--csp-version", o.version, "CSP wire version 1 or 2")->check(CLI::IsMember({1, 2}))->capture_default_str();
+  cli.add_option("--address", o.address, "CSP address (default: the dictionary's for the board)")->check(CLI::Range(0, 31));
+  cli.add_option("--on-reboot", o.on_reboot, "on a reboot request: exit (status 0) or restart (re-exec)")
+      ->check(CLI::IsMember({"exit", "restart"}))->capture_default_str();
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = cli.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const adcs::dict::NodeSpec* spec = find_node(o.board);
+  if (spec == nullptr) {
+    std::fprintf(stderr, "adcs_node: board '%s' is not in the dictionary\n", o.board.c_str());
+    return 2;
+  }
+  return o.board == "adcs1" ? run<adcs::fw::Adcs1App>(o, *spec, argv)
+                            : run<adcs::fw::Adcs2App>(o, *spec, argv);
+}

@@ -1,0 +1,90 @@
+// State a bare CSP node keeps for the dictionary services: the ADCS state variable, the
+// parameter table, the on-board UTC, the last TLE and the housekeeping buffer. Flight code.
+// The real mode logic (issue F) replaces the state variable; values live in RAM only here.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "can_protocol/dictionary/decoder.hpp"
+
+namespace adcs::node {
+
+inline constexpr std::size_t kNumParams = dict::count_of(dict::kParams);
+inline constexpr std::size_t kNumTelemetry = dict::count_of(dict::kTelemetry);
+inline constexpr std::size_t kNumBuffers = dict::count_of(dict::kBuffers);
+inline constexpr std::size_t kMaxBufferRows = 64;    //!< per buffer
+inline constexpr std::size_t kMaxRowBytes = 32;      //!< per row
+
+/// Bytes of one row of buffer b (sum of its columns' wire sizes).
+constexpr std::size_t row_bytes(const dict::BufferSpec& b) {
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < b.n_cols; ++c) {
+    n += dict::wire_size(dict::kTelemetry[dict::kBufferColumns[b.first_col + c]].type);
+  }
+  return n;
+}
+
+constexpr bool buffers_fit() {
+  for (const dict::BufferSpec& b : dict::kBuffers) {
+    if (b.rows > kMaxBufferRows || row_bytes(b) > kMaxRowBytes) {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(buffers_fit(), "a dictionary buffer exceeds the node's storage");
+
+/// Ring of fixed-size encoded rows.
+struct RowRing {
+  std::uint8_t rows[kMaxBufferRows][kMaxRowBytes]{};
+  std::size_t head = 0;   //!< oldest row
+  std::size_t count = 0;
+  void clear() { head = count = 0; }
+  std::uint8_t* push(std::size_t capacity) {
+    if (count < capacity) {
+      return rows[(head + count++) % capacity];
+    }
+    std::uint8_t* r = rows[head];
+    head = (head + 1) % capacity;
+    return r;
+  }
+  const std::uint8_t* at(std::size_t i, std::size_t capacity) const {
+    return rows[(head + i) % capacity];
+  }
+};
+
+struct NodeState {
+  std::uint8_t state = dict::kInitialState;
+  dict::Value params[kNumParams]{};
+  bool time_valid = false;
+  std::uint64_t sync_unix_ms = 0;  //!< [ms] UTC at sync_at_us
+  std::uint64_t sync_at_us = 0;    //!< [us] uptime of the last TIME_SYNC
+  std::uint8_t tle[2 * dict::kTleLineLen]{};
+  bool tle_valid = false;
+  std::uint8_t tle_epoch_year = 0;        //!< two-digit year of the TLE epoch
+  std::uint32_t tle_epoch_day_x1e3 = 0;   //!< day of year x 1000
+  std::uint32_t sample_remaining_s = 0;   //!< [s] SAMPLE still recording
+  RowRing buffers[kNumBuffers]{};
+  std::uint32_t commands_accepted = 0;
+  std::uint32_t commands_rejected = 0;
+
+  void reset_params() {
+    for (std::size_t k = 0; k < kNumParams; ++k) {
+      params[k] = dict::param_default(dict::kParams[k]);
+    }
+  }
+  /// [ms] UTC now, 0 before the first TIME_SYNC.
+  std::uint64_t unix_ms(std::uint64_t now_us) const {
+    return time_valid ? sync_unix_ms + (now_us - sync_at_us) / 1000u : 0u;
+  }
+  dict::Value* param(std::uint8_t id) {
+    for (std::size_t k = 0; k < kNumParams; ++k) {
+      if (dict::kParams[k].id == id) {
+        return &params[k];
+      }
+    }
+    return nullptr;
+  }
+};
+
+}  // namespace adcs::node
