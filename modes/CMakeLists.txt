@@ -2,5 +2,8 @@
 # telecommand authentication. Pure logic; integer only in the parts ADCS1 uses. docs/MODES.md.
 adcs_flight_library(adcs_modes
   mode_machine.cpp
+  crc32.cpp
+  param_store.cpp
+  adcs_params.cpp
 )
 target_link_libraries(adcs_modes PUBLIC adcs_common)

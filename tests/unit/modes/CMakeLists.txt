@@ -1,4 +1,5 @@
 adcs_unit_test(modes_test
   SOURCES
     mode_machine_test.cpp
+    param_store_test.cpp
   LIBS adcs_modes)
