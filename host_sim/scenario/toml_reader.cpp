@@ -118,8 +118,9 @@ void TomlReader::walk(const toml::table& t, const std::string& prefix,
     }
     std::ostringstream os;
     const std::string file = node.source().path ? *node.source().path : file_;
-    os << file << ':' << node.source().begin.line << ':' << node.source().begin.column
-       << ": key '" << key << "': unknown key";
+    os << file;
+    if (node.source().begin.line > 0) os << ':' << node.source().begin.line << ':' << node.source().begin.column;
+    os << ": key '" << key << "': unknown key";
     bad.push_back(os.str());
   }
 }
@@ -183,7 +184,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
     v->visit([&](auto&& n) {
       using N = std::decay_t<decltype(n)>;
       if constexpr (toml::is_value<N>) {
-        set_path(root, key, N(n), origin);
+        set_path(root, key, std::move(n), origin);  // a move keeps the source region
       }
     });
   }

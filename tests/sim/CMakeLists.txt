@@ -1,0 +1,9 @@
+# Scenario tests of the simulator programs (adcs_sim, adcs_montecarlo): uncontrolled run,
+# determinism, Monte Carlo shards vs unsharded, scenario error messages, speed (VERIFY row).
+# Reduced sizes in CI; full size (10 orbits, 20 Monte Carlo runs) under ADCS_VERIFY=1.
+find_package(nlohmann_json 3 REQUIRED)
+adcs_unit_test(sim_scenario_test SOURCES sim_scenario_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(sim_scenario_test adcs_sim adcs_montecarlo)
+target_compile_definitions(sim_scenario_test PRIVATE
+  ADCS_SIM_BIN="$<TARGET_FILE:adcs_sim>" ADCS_MC_BIN="$<TARGET_FILE:adcs_montecarlo>")
+target_include_directories(sim_scenario_test PRIVATE ${PROJECT_SOURCE_DIR})
