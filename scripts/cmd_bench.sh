@@ -18,3 +18,15 @@ adcs_bench() {
   echo
   echo "bench output: $out"
 }
+
+# Simulator speed (issue C): simulated seconds per wall second, physics + one firmware node.
+# Appended to adcs_bench: the function above runs first, then this section.
+eval "adcs_bench_core() $(declare -f adcs_bench | tail -n +2)"
+adcs_bench() { adcs_bench_core "$@"; adcs_bench_sim; }
+adcs_bench_sim() {
+  step "simulator (simulated seconds per wall second, uncontrolled.toml, 1 orbit, ADCS1 node)"
+  build/host-release/host_sim/app/adcs_sim host_sim/scenarios/uncontrolled.toml --duration 5840 \
+    --out "$ROOT/out/bench/sim" --no-plots --quiet --json >"$ROOT/out/bench/sim.json" \
+    || die "simulator benchmark failed"
+  sed -n 's/^  "speed_factor": \(.*\),$/  speed factor: \1 simulated s per wall s/p' "$ROOT/out/bench/sim.json"
+}

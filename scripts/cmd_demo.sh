@@ -1,7 +1,9 @@
-# ./adcs demo — the main job. Until the simulator exists (issue C) it boots both board
-# images under QEMU: self-test, then a 3-second run of the scheduler skeleton.
+# ./adcs demo — the main job. First a short check of both board images under QEMU (self-test,
+# then 3 s of the 10 Hz / 1 Hz scheduler), then the flagship simulator run
+# host_sim/scenarios/demo.toml (physics + the ADCS1 firmware node in lockstep) into
+# out/demo/sim with log.csv, summary.json, plots and report.md.
 adcs_demo() {
-  adcs_build adcs1 adcs2
+  adcs_build adcs1 adcs2 host-release
   local out="$ROOT/out/demo"
   mkdir -p "$out"
   local board rc=0
@@ -11,7 +13,12 @@ adcs_demo() {
     step "$board under QEMU: 3 s of the 10 Hz / 1 Hz scheduler"
     adcs_qemu "$board" "build/$board/firmware/$board.elf" "run 3" | tee "$out/$board-run.txt" || rc=1
   done
+  step "simulator: host_sim/scenarios/demo.toml (physics + firmware in lockstep)"
+  build/host-release/host_sim/app/adcs_sim host_sim/scenarios/demo.toml --out "$out/sim" "$@" || rc=1
   echo
   echo "demo output: $out"
+  if [ -f "$out/sim/report.md" ]; then
+    echo "simulation report: $out/sim/report.md"
+  fi
   return $rc
 }
