@@ -1,0 +1,7 @@
+# Attitude determination: Wahba (SVD) with covariance, TRIAD, quaternion UKF (6 and 12 error
+# states). Pure logic; see docs/ATTITUDE.md.
+adcs_flight_library(adcs_est_attitude
+  wahba.cpp
+  triad.cpp
+  attitude_ukf.cpp)
+target_link_libraries(adcs_est_attitude PUBLIC adcs_common)

@@ -1,0 +1,337 @@
+// Quaternion UKF, seed 001 Table 6.1 (see attitude_ukf.hpp for the design notes).
+#include "estimation/attitude/attitude_ukf.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace adcs::est {
+namespace {
+
+using math::Quat;
+using math::Vec3;
+
+template <class T>
+bool finite(const Vec3<T>& v) { return v.allFinite(); }
+
+template <class T>
+bool usable_dir(const Vec3<T>& v) { return v.allFinite() && v.squaredNorm() > T(1e-20); }
+
+/// Error quaternion of a 3-element error state δq = vec(q) (Eq. 6.6): (√(1−|δq|²), δq).
+template <class T>
+Quat<T> expand(const Vec3<T>& dq) { return math::from_small_angle_error<T>(T(2) * dq); }
+
+template <class T>
+Vec3<T> to_crf(const UkfConfig<T>& c, const Vec3<T>& v_B) {
+  return c.use_crf ? math::rotate(c.q_CB, v_B) : v_B;
+}
+template <class T>
+Vec3<T> to_sbrf(const UkfConfig<T>& c, const Vec3<T>& v_C) {
+  return c.use_crf ? math::rotate(math::inverse(c.q_CB), v_C) : v_C;
+}
+
+}  // namespace
+
+template <class T, bool kBias>
+Status AttitudeUkf<T, kBias>::configure(const UkfConfig<T>& cfg) {
+  configured_ = false;
+  init_ = false;
+  const Eigen::LLT<math::Mat3<T>> li(cfg.inertia_C);
+  if (!cfg.inertia_C.allFinite() || li.info() != Eigen::Success ||
+      !((cfg.inertia_C - cfg.inertia_C.transpose()).norm() <= T(1e-6) * cfg.inertia_C.norm())) {
+    return Status::InvalidArgument;
+  }
+  const T lam = cfg.alpha * cfg.alpha * (T(L) + cfg.kappa) - T(L);  // Eq. 5.19
+  const T n = T(L) + lam;
+  if (!(n > T(0)) || !std::isfinite(n) || !(cfg.dt_s > T(0)) || cfg.rk4_substeps < 1 ||
+      cfg.rk4_substeps > 64 || !(cfg.q_CB.norm() > T(0.5))) {
+    return Status::InvalidArgument;
+  }
+  for (int i = 0; i < L; ++i) {
+    if (!(cfg.q_diag[i] >= T(0)) || !(cfg.p0_diag[i] > T(0)) || !std::isfinite(cfg.q_diag[i]) ||
+        !std::isfinite(cfg.p0_diag[i])) {
+      return Status::InvalidArgument;
+    }
+  }
+  for (int i = 0; i < M; ++i) {
+    if (!(cfg.r_diag[i] > T(0)) || !std::isfinite(cfg.r_diag[i])) return Status::InvalidArgument;
+  }
+  cfg_ = cfg;
+  cfg_.q_CB = math::normalized(cfg.q_CB);
+  model_.I = cfg.inertia_C;
+  model_.I_inv = cfg.inertia_C.inverse();
+  wm0_ = lam / n;                                          // Eq. 5.24
+  wc0_ = lam / n + (T(1) - cfg.alpha * cfg.alpha + cfg.beta);  // Eq. 5.25
+  wi_ = T(1) / (T(2) * n);                                 // Eq. 5.26
+  gamma_ = std::sqrt(n);
+  Q_.setZero();
+  P0_.setZero();
+  for (int i = 0; i < L; ++i) {
+    Q_(i, i) = cfg.q_diag[i];
+    P0_(i, i) = cfg.p0_diag[i];
+  }
+  for (int i = 0; i < M; ++i) R_(i) = cfg.r_diag[i];
+  configured_ = true;
+  return Status::Ok;
+}
+
+template <class T, bool kBias>
+Status AttitudeUkf<T, kBias>::init(const Quat<T>& q_BN, const Vec3<T>& omega_BN_B, TimeUs t_us,
+                                   const UkfBiasMemory<T>* bias) {
+  if (!configured_) return Status::NotReady;
+  const T qn = q_BN.norm();
+  if (!std::isfinite(qn) || !(qn > T(0.5)) || !finite(omega_BN_B)) return Status::InvalidArgument;
+  // Table 6.1 step 0.3: x = [^c q ∘ q0, A(^c q) ω0].
+  const Quat<T> q = math::normalized(q_BN);
+  q_ = cfg_.use_crf ? math::normalized(math::compose(cfg_.q_CB, q)) : q;
+  w_ = to_crf(cfg_, omega_BN_B);
+  bm_.setZero();
+  bg_.setZero();
+  if (kBias && bias != nullptr && bias->valid && finite(bias->mag_bias_B_nT) &&
+      finite(bias->gyro_bias_B)) {
+    bm_ = to_crf(cfg_, Vec3<T>(bias->mag_bias_B_nT / T(1000)));
+    bg_ = to_crf(cfg_, bias->gyro_bias_B);
+  }
+  P_ = P0_;
+  dx_mean_.setZero();
+  init_ = true;
+  out_.value = Estimate{};
+  publish(t_us);
+  return Status::Ok;
+}
+
+template <class T, bool kBias>
+Status AttitudeUkf<T, kBias>::init_from_wahba(const WahbaSolution<T>& w, const Vec3<T>& omega_meas_B,
+                                              TimeUs t_us, const UkfBiasMemory<T>* bias) {
+  if (!w.trusted()) return Status::NotReady;
+  Vec3<T> omega = omega_meas_B;
+  if (kBias && bias != nullptr && bias->valid && finite(bias->gyro_bias_B)) {
+    omega -= bias->gyro_bias_B;
+  }
+  return init(w.q_BN, finite(omega) ? omega : Vec3<T>(Vec3<T>::Zero()), t_us, bias);
+}
+
+template <class T, bool kBias>
+void AttitudeUkf<T, kBias>::fault(std::uint16_t bit) { out_.value.faults |= bit; }
+
+template <class T, bool kBias>
+Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, T dt) {
+  // Step 1.1: error sigma points from the lower Cholesky factor of (L+λ)P = γ² P.
+  Eigen::LLT<MatL> llt(P_);
+  Status st = Status::Ok;
+  if (llt.info() != Eigen::Success || !P_.allFinite()) {
+    fault(kUkfFaultCholP);
+    ++out_.value.p_reset_count;
+    P_ = P0_;  // documented recovery: keep the state, restart the covariance
+    llt.compute(P_);
+    st = Status::Numerical;
+  }
+  const MatL Sq = gamma_ * MatL(llt.matrixL());
+  // Steps 1.2–1.4: full sigma points, propagated.
+  for (int j = 0; j < S; ++j) {
+    VecL d = VecL::Zero();
+    if (j >= 1 && j <= L) d = Sq.col(j - 1);
+    if (j > L) d = -Sq.col(j - 1 - L);
+    dX_.col(j) = d;
+    AttitudeRate<T> x;
+    x.q = math::compose(expand<T>(d.template head<3>()), q_);
+    x.omega = w_ + d.template segment<3>(3);
+    x = rk4_propagate(model_, x, torque_C, dt, cfg_.rk4_substeps);
+    sig_[j].q = x.q;
+    sig_[j].w = x.omega;
+  }
+  // Step 1.5: a-priori state, weighted quaternion sum (same hemisphere) normalised.
+  const Quat<T>& q0 = sig_[0].q;
+  T qs[4] = {T(0), T(0), T(0), T(0)};
+  Vec3<T> ws = Vec3<T>::Zero();
+  for (int j = 0; j < S; ++j) {
+    const Quat<T>& q = sig_[j].q;
+    const T wgt = j == 0 ? wm0_ : wi_;
+    const T sgn = (q.w * q0.w + q.x * q0.x + q.y * q0.y + q.z * q0.z) < T(0) ? -wgt : wgt;
+    qs[0] += sgn * q.w; qs[1] += sgn * q.x; qs[2] += sgn * q.y; qs[3] += sgn * q.z;
+    ws += wgt * sig_[j].w;
+  }
+  q_ = math::normalized(Quat<T>(qs[0], qs[1], qs[2], qs[3]));
+  w_ = ws;
+  // Steps 1.6–1.8: back to error states (bias parts are unchanged by the propagation).
+  const Quat<T> q_inv = math::inverse(q_);
+  dx_mean_.setZero();
+  for (int j = 0; j < S; ++j) {
+    dX_.col(j).template head<3>() = math::normalized(math::compose(sig_[j].q, q_inv)).vec();
+    dX_.col(j).template segment<3>(3) = sig_[j].w - w_;
+    dx_mean_ += (j == 0 ? wm0_ : wi_) * dX_.col(j);
+  }
+  dX_.colwise() -= dx_mean_;
+  math::Mat<T, L, S> Wd = wi_ * dX_;
+  Wd.col(0) = wc0_ * dX_.col(0);
+  P_ = Wd * dX_.transpose() + Q_;
+  return st;
+}
+
+template <class T, bool kBias>
+void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in) {
+  Estimate& o = out_.value;
+  o.residual.setZero();
+  o.innovation_var.setZero();
+  o.blocks = 0;
+  // Steps 2.2–2.7: eclipse, new-sample and finiteness gating per block.
+  const bool sun_ok = usable_dir(in.sun_B) && usable_dir(in.sun_N);
+  const bool mag_ok = usable_dir(in.mag_B_nT) && usable_dir(in.mag_N_nT);
+  const bool gyr_ok = finite(in.omega_meas_B);
+  if ((in.sun_new && !in.eclipse && !sun_ok) || (in.mag_new && !mag_ok) || (in.gyro_new && !gyr_ok)) {
+    fault(kUkfFaultInputNonFinite);
+  }
+  const bool use_sun = in.sun_new && !in.eclipse && sun_ok;
+  const bool use_mag = in.mag_new && mag_ok;
+  const bool use_gyr = in.gyro_new && gyr_ok;
+  if (!use_sun && !use_mag && !use_gyr) return;
+  o.blocks = std::uint8_t((use_sun ? kBlockSun : 0) | (use_mag ? kBlockMag : 0) | (use_gyr ? kBlockGyro : 0));
+
+  VecM z = VecM::Zero();
+  const Vec3<T> sN = use_sun ? Vec3<T>(in.sun_N.normalized()) : Vec3<T>(Vec3<T>::Zero());
+  const Vec3<T> bN = use_mag ? Vec3<T>(kBias ? Vec3<T>(in.mag_N_nT / T(1000)) : Vec3<T>(in.mag_N_nT.normalized()))
+                             : Vec3<T>(Vec3<T>::Zero());
+  if (use_sun) z.template segment<3>(0) = to_crf(cfg_, Vec3<T>(in.sun_B.normalized()));
+  if (use_mag) z.template segment<3>(3) = to_crf(cfg_, Vec3<T>(in.mag_B_nT.normalized()));
+  if (use_gyr) z.template segment<3>(6) = to_crf(cfg_, in.omega_meas_B);
+
+  // Step 2.5: predicted measurements, one DCM per sigma point.
+  math::Mat<T, M, S> Z = math::Mat<T, M, S>::Zero();
+  for (int j = 0; j < S; ++j) {
+    const math::Mat3<T> A = math::to_dcm(sig_[j].q);
+    if (use_sun) Z.col(j).template segment<3>(0) = A * sN;
+    if (use_mag) {
+      if constexpr (kBias) {
+        const Vec3<T> m = A * bN + bm_ + dX_.col(j).template segment<3>(6);
+        Z.col(j).template segment<3>(3) = m / m.norm();
+      } else {
+        Z.col(j).template segment<3>(3) = A * bN;
+      }
+    }
+    if (use_gyr) {
+      if constexpr (kBias) {
+        Z.col(j).template segment<3>(6) = sig_[j].w + bg_ + dX_.col(j).template segment<3>(9);
+      } else {
+        Z.col(j).template segment<3>(6) = sig_[j].w;
+      }
+    }
+  }
+  VecM zbar = wm0_ * Z.col(0);
+  for (int j = 1; j < S; ++j) zbar += wi_ * Z.col(j);
+  Z.colwise() -= zbar;
+  // Step 2.8: Eq. 5.31, 5.32.
+  math::Mat<T, M, S> Wz = wi_ * Z;
+  Wz.col(0) = wc0_ * Z.col(0);
+  MatM Pzz = Wz * Z.transpose();
+  Pzz.diagonal() += R_;
+  const math::Mat<T, L, M> Pxz = dX_ * Wz.transpose();
+  const Eigen::LLT<MatM> llt(Pzz);
+  if (llt.info() != Eigen::Success || !Pzz.allFinite()) {
+    fault(kUkfFaultCholPzz);
+    return;
+  }
+  // Steps 2.9–2.13.
+  math::Mat<T, L, M> K = llt.solve(Pxz.transpose()).transpose();  // Eq. 5.30
+  const VecM r = z - zbar;
+  VecM rr = r;
+  if (!use_sun) rr.template segment<3>(0).setZero();
+  if (!use_mag) rr.template segment<3>(3).setZero();
+  if (!use_gyr) rr.template segment<3>(6).setZero();
+  bool gated_gain = false;
+  if constexpr (kBias) {
+    if (cfg_.mag_bias_needs_sun && !use_sun) {
+      K.template middleRows<3>(6).setZero();
+      gated_gain = true;
+    }
+  }
+  const VecL dx = dx_mean_ + K * rr;  // Eq. 6.5 (plus the a-priori error mean)
+  q_ = math::normalized(math::compose(expand<T>(dx.template head<3>()), q_));  // Eq. 6.6, step 2.11
+  w_ += dx.template segment<3>(3);
+  if constexpr (kBias) {
+    bm_ += dx.template segment<3>(6);
+    bg_ += dx.template segment<3>(9);
+  }
+  dx_mean_.setZero();
+  if (gated_gain) {
+    const MatL KPxz = K * Pxz.transpose();
+    P_ = P_ - KPxz - KPxz.transpose() + K * Pzz * K.transpose();
+  } else {
+    P_ -= K * Pzz * K.transpose();  // Eq. 5.33
+  }
+  P_ = T(0.5) * (P_ + P_.transpose());
+  o.residual = rr;
+  o.innovation_var = Pzz.diagonal();
+}
+
+template <class T, bool kBias>
+Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
+  if (!init_) {
+    out_.valid = false;
+    out_.value.faults = kUkfFaultNotInitialised;
+    return Status::NotReady;
+  }
+  out_.value.faults = 0;
+  T dt = cfg_.dt_s;
+  if (std::isfinite(in.dt_s) && in.dt_s > T(0) && in.dt_s <= T(100) * cfg_.dt_s) {
+    dt = in.dt_s;
+  } else if (!(in.dt_s == T(0))) {
+    fault(kUkfFaultInputNonFinite);
+  }
+  Vec3<T> torque = Vec3<T>::Zero();
+  if (finite(in.torque_B)) {
+    torque = to_crf(cfg_, in.torque_B);
+  } else {
+    fault(kUkfFaultInputNonFinite);
+  }
+  const Quat<T> q_prev = q_;
+  const Vec3<T> w_prev = w_, bm_prev = bm_, bg_prev = bg_;
+  (void)predict(torque, dt);
+  update(in);
+  const bool ok_state = std::isfinite(q_.norm()) && finite(w_) && finite(bm_) && finite(bg_) &&
+                        P_.allFinite() && std::isfinite(w_.norm());
+  if (!ok_state) {
+    fault(kUkfFaultStateNonFinite);
+    q_ = q_prev;
+    w_ = w_prev;
+    bm_ = bm_prev;
+    bg_ = bg_prev;
+    P_ = P0_;
+    ++out_.value.p_reset_count;
+    out_.value.residual.setZero();
+    out_.value.innovation_var.setZero();
+  }
+  if (!out_.value.residual.allFinite()) out_.value.residual.setZero();
+  if (!out_.value.innovation_var.allFinite()) out_.value.innovation_var.setZero();
+  if (out_.value.faults != 0) ++out_.value.fault_count;
+  publish(in.t_us);
+  return out_.value.faults == 0 ? Status::Ok : Status::Numerical;
+}
+
+template <class T, bool kBias>
+void AttitudeUkf<T, kBias>::publish(TimeUs t_us) {
+  Estimate& o = out_.value;
+  o.q_BN = cfg_.use_crf ? math::normalized(math::compose(math::inverse(cfg_.q_CB), q_)) : q_;  // step 2.14
+  o.omega_BN_B = to_sbrf(cfg_, w_);
+  o.mag_bias_B_nT = to_sbrf(cfg_, Vec3<T>(T(1000) * bm_));
+  o.gyro_bias_B = to_sbrf(cfg_, bg_);
+  o.p_diag = P_.diagonal();
+  const T pm = P_.diagonal().template head<3>().maxCoeff();
+  o.attitude_sigma_rad = T(2) * std::sqrt(pm > T(0) ? pm : T(0));
+  out_.t_us = t_us;
+  out_.valid = init_;
+}
+
+template <class T, bool kBias>
+UkfBiasMemory<T> AttitudeUkf<T, kBias>::bias_memory() const {
+  UkfBiasMemory<T> m;
+  m.mag_bias_B_nT = to_sbrf(cfg_, Vec3<T>(T(1000) * bm_));
+  m.gyro_bias_B = to_sbrf(cfg_, bg_);
+  m.valid = kBias && init_;
+  return m;
+}
+
+template class AttitudeUkf<float, false>;
+template class AttitudeUkf<float, true>;
+template class AttitudeUkf<double, false>;
+template class AttitudeUkf<double, true>;
+
+}  // namespace adcs::est
