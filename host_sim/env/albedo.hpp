@@ -5,7 +5,7 @@
 // towards the spacecraft (Lambertian), r_sat the vector cell → spacecraft. Here ρ is one
 // number for the whole Earth (the seed uses TOMS reflectivity maps) and the Sun is at
 // infinity (r̂_sun the same for every cell). The default grid is 5° × 5° (the seed: 1° ×
-// 1.25°); the total changes by < 1 % between the two for a LEO spacecraft (albedo_test).
+// 1.25°); the total agrees with an independent quadrature of Eq. (4.5) to 0.2 % (5°) and 2e-5 (1° × 1.25°) above the sub-solar point at 630 km (tests/sim/sim_env_test).
 #pragma once
 #include <vector>
 
