@@ -5,5 +5,7 @@ adcs_flight_library(adcs_modes
   crc32.cpp
   param_store.cpp
   adcs_params.cpp
+  sha256.cpp
+  tc_auth.cpp
 )
 target_link_libraries(adcs_modes PUBLIC adcs_common)
