@@ -1,7 +1,7 @@
 # Target benchmark images: bench_adcs1.elf / bench_adcs2.elf (instruction counts under QEMU).
 include(AdcsImage)
-set(_srcs bench_main.cpp bench_harness.cpp kernels_core.cpp)
-set(_libs adcs_common)
+set(_srcs bench_main.cpp bench_harness.cpp kernels_core.cpp kernels_csp.cpp)
+set(_libs adcs_common adcs_can_protocol)
 list(APPEND _srcs kernels_bdot.cpp)
 list(APPEND _libs adcs_drivers adcs_bdot)
 if(ADCS_BOARD STREQUAL "adcs2")

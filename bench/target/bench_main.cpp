@@ -10,6 +10,7 @@ extern "C" int board_entry() {
   adcs::bench::TargetBench bench(console);
   bench.calibrate();
   adcs::bench::run_fixed_kernels(bench);
+  adcs::bench::run_csp_kernels(bench);
   adcs::bench::run_bdot_kernels(bench);
 #if defined(ADCS_BOARD_ADCS2)
   adcs::bench::run_quaternion_kernels(bench);
