@@ -7,5 +7,6 @@ adcs_flight_library(adcs_modes
   adcs_params.cpp
   sha256.cpp
   tc_auth.cpp
+  fdi.cpp
 )
 target_link_libraries(adcs_modes PUBLIC adcs_common)

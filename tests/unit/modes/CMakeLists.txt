@@ -4,4 +4,5 @@ adcs_unit_test(modes_test
     param_store_test.cpp
     sha256_test.cpp
     tc_auth_test.cpp
+    fdi_test.cpp
   LIBS adcs_modes)

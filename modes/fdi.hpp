@@ -1,0 +1,167 @@
+// Fault detection and isolation / supervisor (seed 001 §6.7, §3.6.3 "switching between sensor
+// and actuator sets ... autonomously through a supervisory system running FDI"). Integer only
+// (ADCS1 runs the magnetometer and coil parts). docs/MODES.md describes the thresholds.
+//
+// Detectors, per 3-axis sensor unit (samples in counts of the unit's own scale, e.g. nT or
+// mdeg/s), fed once per sample period:
+//  * bus:    consecutive read failures >= bus_consecutive, or a leaky failure score
+//            (+8 per failure, -1 per success) >= bus_score_limit;
+//  * stuck:  stuck_samples consecutive samples with every axis within stuck_tol of the first;
+//  * noisy:  more than a quarter of the samples in a noise_window have a squared second
+//            difference above noise_d2_limit (white noise of std s has E[d2²] = 6 s²; a smooth
+//            field trend contributes ~0, a step only two samples). Valid below ~100 deg/s at
+//            10 Hz: faster tumbling makes the true field's second difference exceed the limit;
+//  * range:  |v| outside [min_norm, max_norm] for range_samples consecutive samples (a dead
+//            magnetometer reading 0, or saturated).
+// Coils: after a commanded step, the measured field change at the magnetometer is compared
+// with the expected one: ratio = <dB_meas, dB_exp> / |dB_exp|². Below ratio_min_pct: no field
+// — classified Open (driver current below current_open_mA), Shorted (current above
+// current_short_mA) or NoField (no current measurement). fail_limit consecutive failed trials
+// latch the fault.
+// Supervisor: magnetometer unit 0 (HMC6343) -> unit 1 (HMC5843, Table H.10); per coil axis the
+// drivers in preference order (Table H.5 halves, Table H.1 magnetorquer sets; driver numbering
+// 1-3 air-core first halves X/Y/Z, 4-6 second halves, 7-9 iron-core X/Y/Z, consistent with the
+// Table H.2 defaults "1-3 enabled, 4-9 disabled"). No working magnetometer / no driver left on
+// an axis / gyro failed -> FaultBits for the mode machine (-> IDLE, actuators prohibited).
+// Reset storm: see ModeMachine (modes/mode_machine.hpp).
+#pragma once
+#include <cstdint>
+
+#include "modes/event_queue.hpp"
+#include "modes/mode_machine.hpp"
+
+namespace adcs::modes {
+
+struct SensorHealthConfig {
+  std::uint16_t bus_consecutive = 10;    //!< [samples]
+  std::uint16_t bus_score_limit = 200;
+  std::uint16_t stuck_samples = 80;      //!< [samples] 8 s at 10 Hz
+  std::int32_t stuck_tol = 0;            //!< [counts]
+  std::uint16_t noise_window = 32;       //!< [samples]
+  std::int64_t noise_d2_limit = 6000000; //!< [counts²] 6·(1000 nT)²: per-sample limit for magnetometers
+  std::int64_t min_norm = 10000;         //!< [counts] |B| > 10 µT in LEO (IGRF 18..65 µT)
+  std::int64_t max_norm = 80000;         //!< [counts]
+  std::uint16_t range_samples = 20;      //!< [samples]
+};
+
+enum class SensorFault : std::uint8_t { None, Bus, Stuck, Noisy, OutOfRange };
+constexpr const char* to_string(SensorFault f) {
+  switch (f) {
+    case SensorFault::None: return "none";
+    case SensorFault::Bus: return "bus failures";
+    case SensorFault::Stuck: return "stuck";
+    case SensorFault::Noisy: return "noisy";
+    case SensorFault::OutOfRange: return "out of range";
+  }
+  return "?";
+}
+
+/// Health of one 3-axis sensor unit. The first fault latches until clear().
+class SensorMonitor {
+ public:
+  explicit SensorMonitor(const SensorHealthConfig& c = {}) : cfg_(c) {}
+  SensorFault update(bool read_ok, const std::int32_t v[3]);
+  SensorFault fault() const { return fault_; }
+  void clear();
+
+ private:
+  void check_sample(const std::int32_t v[3]);
+  SensorHealthConfig cfg_;
+  SensorFault fault_ = SensorFault::None;
+  std::uint16_t bus_run_ = 0;
+  std::uint32_t bus_score_ = 0;
+  std::int32_t stuck_ref_[3]{};
+  std::uint16_t stuck_n_ = 0;
+  std::int32_t prev_[2][3]{};
+  std::uint8_t have_prev_ = 0;
+  std::uint16_t d2_over_ = 0;
+  std::uint16_t d2_n_ = 0;
+  std::uint16_t range_n_ = 0;
+};
+
+struct CoilConfig {
+  std::int32_t ratio_min_pct = 30;     //!< [%] of the expected field change
+  std::int32_t current_open_mA = 2;    //!< [mA] (max 15.78 mA air core, Table 3.8)
+  std::int32_t current_short_mA = 40;  //!< [mA] twice the 20.0 mA iron-core maximum (Table 3.10)
+  std::uint8_t fail_limit = 3;         //!< consecutive failed trials
+};
+
+enum class CoilFault : std::uint8_t { None, Open, Shorted, NoField };
+
+struct CoilTrial {
+  std::int32_t expected_dB[3];  //!< [nT] field change the step should produce at the magnetometer
+  std::int32_t measured_dB[3];  //!< [nT] after minus before
+  bool current_valid = false;
+  std::int32_t current_mA = 0;  //!< [mA] driver current during the step
+};
+
+class CoilMonitor {
+ public:
+  explicit CoilMonitor(const CoilConfig& c = {}) : cfg_(c) {}
+  /// One trial; returns the latched fault (None until fail_limit consecutive failures).
+  CoilFault trial(const CoilTrial& t);
+  CoilFault fault() const { return fault_; }
+  void clear() {
+    fault_ = CoilFault::None;
+    fails_ = 0;
+  }
+
+ private:
+  CoilConfig cfg_;
+  CoilFault fault_ = CoilFault::None;
+  std::uint8_t fails_ = 0;
+};
+
+inline constexpr int kDrivers = 9;
+inline constexpr int kMagUnits = 2;
+
+enum class FdiEventKind : std::uint8_t { MagFault, GyroFault, CoilFault, MagSwitched, DriverSwitched, GroundOverride };
+struct FdiEvent {
+  FdiEventKind kind = FdiEventKind::MagFault;
+  std::uint8_t unit = 0;    //!< magnetometer unit or driver index 0..8
+  std::uint8_t detail = 0;  //!< SensorFault / CoilFault value, or the new unit / driver
+};
+
+struct SupervisorConfig {
+  Board board = Board::Adcs2;
+  std::uint8_t magnetorquer_set = 1;  //!< Table H.2: 1 air core preferred, 2 iron core
+  SensorHealthConfig mag{};
+  SensorHealthConfig gyro{0, 0, 0, 0, 0, 0, 0, 0, 0};  //!< set by the firmware (ADCS2)
+  CoilConfig coil{};
+};
+
+class Supervisor {
+ public:
+  explicit Supervisor(const SupervisorConfig& c);
+
+  void mag_sample(int unit, bool read_ok, const std::int32_t b_nT[3]);
+  void gyro_sample(bool read_ok, const std::int32_t w_mdps[3]);
+  void coil_trial(int driver, const CoilTrial& t);
+
+  /// Table H.1 ADCS2_DIS_DRIVER / ADCS2_EN_DRIVER (driver 0..8): inhibit, or clear the fault
+  /// latch and the inhibit (override of the supervisor's decision).
+  void ground_disable(int driver);
+  void ground_enable(int driver);
+
+  int active_mag() const { return active_mag_; }  //!< -1: none working
+  /// Drivers in use (bit d = driver d+1), one per axis: the Table H.2 driver*_enabled bits.
+  std::uint16_t driver_mask() const { return mask_; }
+  std::uint8_t faults() const;  //!< FaultBits for ModeMachine::step
+  SensorFault mag_fault(int unit) const { return mag_[unit].fault(); }
+  CoilFault coil_fault(int driver) const { return coil_[driver].fault(); }
+  EventQueue<FdiEvent, 16>& events() { return events_; }
+
+ private:
+  void select();
+  void push(FdiEventKind k, int unit, int detail);
+  SupervisorConfig cfg_;
+  SensorMonitor mag_[kMagUnits];
+  SensorMonitor gyro_;
+  CoilMonitor coil_[kDrivers];
+  bool inhibited_[kDrivers]{};
+  int active_mag_ = 0;
+  std::uint16_t mask_ = 0;
+  EventQueue<FdiEvent, 16> events_{};
+};
+
+}  // namespace adcs::modes
