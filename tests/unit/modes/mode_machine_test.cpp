@@ -6,10 +6,14 @@
 #include <cstdint>
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <vector>
 
+#include "modes/adcs_params.hpp"
+#include "modes/param_store.hpp"
 #include "tests/support/verify.hpp"
+#include "tests/unit/modes/fake_eeprom.hpp"
 
 namespace adcs::modes {
 namespace {
@@ -28,13 +32,37 @@ struct Harness {
     Event e;
     while (m.events().pop(e)) log.push_back(e);
   }
+  // Optional: persistence through the parameter store over an EEPROM fake.
+  std::unique_ptr<fakes::FakeEeprom> eeprom;
+  std::unique_ptr<ParamStore> store;
+  void use_store() { eeprom = std::make_unique<fakes::FakeEeprom>(); }
   void save() {
-    if (m.persist_due()) {
-      stored = m.persist();
-      m.persist_written();
+    if (!m.persist_due()) return;
+    if (store) {
+      std::uint8_t b[kBootSize];
+      encode(m.persist(), b);
+      if (store->write(kRecBoot, b, sizeof b) != Status::Ok) return;  // stays due
     }
+    stored = m.persist();
+    m.persist_written();
+  }
+  /// A brown-out in the middle of a boot-record write (skip: page writes before the cut).
+  void torn_save(std::size_t skip, std::size_t bytes) {
+    if (!store) return;
+    std::uint8_t b[kBootSize];
+    encode(m.persist(), b);
+    eeprom->arm_cut(skip, bytes);
+    (void)store->write(kRecBoot, b, sizeof b);
   }
   void boot(ResetCause c = ResetCause::PowerOn) {
+    if (eeprom) {  // RAM is gone: a new store reads the EEPROM
+      eeprom->revive();
+      store = std::make_unique<ParamStore>(*eeprom, adcs_record_specs(), kRecCount);
+      EXPECT_EQ(store->init(), Status::Ok);
+      std::uint8_t b[kBootSize];
+      EXPECT_EQ(store->read(kRecBoot, b, sizeof b), Status::Ok);
+      stored = decode_boot(b);
+    }
     m.power_on(t, c, stored);
     save();
     drain();
@@ -498,7 +526,7 @@ TEST(ModeMachine, CausesHaveText) {
 // §6.8 acceptance: random resets/brown-outs (up to two, off for 0.1..120 s) and transient
 // sensor dropouts (<= 10 s) during the wait; DETUMBLE must start within [30, 45] min of real
 // time after the first power-on; after a later reset, DETUMBLE resumes within 60 s.
-TEST(ModeMachine, RandomizedAutonomousStart) {
+void randomized_autostart(bool with_store) {
   const int runs = test::scaled(10, 100);
   int in_window = 0;
   double min_start_s = 1e9, max_start_s = 0, max_resume_s = 0;
@@ -506,6 +534,7 @@ TEST(ModeMachine, RandomizedAutonomousStart) {
     std::mt19937_64 rng(1000U + static_cast<unsigned>(run));
     std::uniform_real_distribution<double> u(0.0, 1.0);
     Harness h;
+    if (with_store) h.use_store();
     std::uint64_t real_ms = 0;
     const int resets = static_cast<int>(rng() % 3);
     std::vector<std::uint64_t> reset_at;
@@ -526,6 +555,7 @@ TEST(ModeMachine, RandomizedAutonomousStart) {
     while (!started && real_ms < 3600ULL * 1000) {
       if (next_reset < reset_at.size() && real_ms >= reset_at[next_reset]) {
         ++next_reset;
+        if (u(rng) < 0.5) h.torn_save(rng() % 3, rng() % 27);  // cut during a boot-record write
         real_ms += 100 + static_cast<std::uint64_t>(u(rng) * 119900.0);  // unpowered
         do_boot(u(rng) < 0.5 ? ResetCause::Brownout : ResetCause::Watchdog);
       }
@@ -572,9 +602,17 @@ TEST(ModeMachine, RandomizedAutonomousStart) {
   const double pct = 100.0 * in_window / runs;
   std::printf("autostart: %d runs, start %.1f..%.1f s after first power-on, resume max %.1f s\n", runs,
               min_start_s, max_start_s, max_resume_s);
-  test::report("F.modes.autostart_in_30_45min", pct, "%", "100 %", pct == 100.0);
-  test::report("F.modes.resume_after_reset_max", max_resume_s, "s", "<= 60 s", max_resume_s <= 60.0);
+  test::report(with_store ? "F.modes.autostart_in_30_45min_store" : "F.modes.autostart_in_30_45min", pct, "%",
+               "100 %", pct == 100.0);
+  test::report(with_store ? "F.modes.resume_after_reset_max_store" : "F.modes.resume_after_reset_max",
+               max_resume_s, "s", "<= 60 s", max_resume_s <= 60.0);
 }
+
+TEST(ModeMachine, RandomizedAutonomousStart) { randomized_autostart(false); }
+
+// Same, persisted through the parameter store over the EEPROM fake, half of the resets
+// tearing a boot-record write.
+TEST(ModeMachine, RandomizedAutonomousStartThroughStore) { randomized_autostart(true); }
 
 }  // namespace
 }  // namespace adcs::modes
