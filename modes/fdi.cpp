@@ -91,15 +91,10 @@ CoilFault CoilMonitor::trial(const CoilTrial& t) {
     return fault_;
   }
   if (++fails_ < cfg_.fail_limit) return fault_;
-  if (!t.current_valid) {
-    fault_ = CoilFault::NoField;
-  } else if (t.current_mA <= cfg_.current_open_mA) {
-    fault_ = CoilFault::Open;
-  } else if (t.current_mA >= cfg_.current_short_mA) {
-    fault_ = CoilFault::Shorted;
-  } else {
-    fault_ = CoilFault::NoField;
-  }
+  CoilFault f = CoilFault::NoField;  // no current measurement, or one in between
+  if (t.current_valid && t.current_mA <= cfg_.current_open_mA) f = CoilFault::Open;
+  if (t.current_valid && t.current_mA >= cfg_.current_short_mA) f = CoilFault::Shorted;
+  fault_ = f;
   return fault_;
 }
 

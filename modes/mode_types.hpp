@@ -44,7 +44,7 @@ constexpr StateActivities activities(Mode m, Board b) {
                                : static_cast<std::uint8_t>(kSensMagnetometer);
   const Estimator est = b == Board::Adcs2 ? Estimator::Attitude : Estimator::None;
   switch (m) {
-    case Mode::Off: return {0, Estimator::None, Controller::None};
+    case Mode::Off:
     case Mode::Idle: return {0, Estimator::None, Controller::None};
     case Mode::Diagnostics: return {all, Estimator::None, Controller::Predetermined};
     case Mode::Standby: return {all, est, Controller::None};

@@ -34,7 +34,7 @@ void Sha256::reset() {
 
 void Sha256::compress(const std::uint8_t block[kSha256Block]) {
   std::uint32_t w[64];
-  for (unsigned t = 0; t < 16; ++t) {
+  for (std::size_t t = 0; t < 16; ++t) {
     w[t] = (static_cast<std::uint32_t>(block[4 * t]) << 24) |
            (static_cast<std::uint32_t>(block[4 * t + 1]) << 16) |
            (static_cast<std::uint32_t>(block[4 * t + 2]) << 8) | block[4 * t + 3];
@@ -91,7 +91,7 @@ void Sha256::finish(std::uint8_t out[kSha256Digest]) {
   std::uint8_t len_be[8];
   for (unsigned k = 0; k < 8; ++k) len_be[k] = static_cast<std::uint8_t>(bits >> (56U - 8U * k));
   update(len_be, 8);
-  for (unsigned k = 0; k < 8; ++k) {
+  for (std::size_t k = 0; k < 8; ++k) {
     out[4 * k] = static_cast<std::uint8_t>(h_[k] >> 24);
     out[4 * k + 1] = static_cast<std::uint8_t>(h_[k] >> 16);
     out[4 * k + 2] = static_cast<std::uint8_t>(h_[k] >> 8);
