@@ -38,3 +38,7 @@ else()
   add_subdirectory(tests/target)
   add_subdirectory(bench/target)
 endif()
+
+# `adcs_flight`: every flight library (the clang -Werror build of ./adcs test builds this).
+get_property(_flight GLOBAL PROPERTY ADCS_FLIGHT_TARGETS)
+add_custom_target(adcs_flight DEPENDS ${_flight})

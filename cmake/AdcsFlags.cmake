@@ -38,6 +38,7 @@ endfunction()
 function(adcs_flight_library name)
   add_library(${name} STATIC ${ARGN})
   adcs_flight_flags(${name})
+  set_property(GLOBAL APPEND PROPERTY ADCS_FLIGHT_TARGETS ${name})
 endfunction()
 
 # Header-only flight library.

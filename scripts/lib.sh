@@ -69,6 +69,17 @@ adcs_build() {
   done
 }
 
+# adcs_build_target PRESET TARGET: configure (once) and build one target of a preset.
+adcs_build_target() {
+  local p=$1 target=$2
+  step "build $p ($target)"
+  if [ ! -f "build/$p/build.ninja" ]; then
+    cmake --preset "$p" >"build-$p.configure.log" 2>&1 || { cat "build-$p.configure.log"; rm -f "build-$p.configure.log"; die "configure of $p failed"; }
+    rm -f "build-$p.configure.log"
+  fi
+  cmake --build "build/$p" -j "$JOBS" --target "$target"
+}
+
 # adcs_qemu BOARD ELF [APPEND] [EXTRA QEMU ARGS...]: run a board image, print its output,
 # return QEMU's exit status (the image's). 120 s wall-clock guard against a hung image.
 adcs_qemu() {
