@@ -1,0 +1,42 @@
+// Onboard Earth-albedo prediction and compensation for current-type sun sensors.
+//
+// Geometry of seed 001 §4.4.2 Eq. 4.5–4.6 (Bhanderi): a Lambertian Earth cell that is both
+// sunlit and visible reflects E_c = ρ E_sun A_c (ŝ·n̂_c)(r̂_sat·n̂_c)/(π |r_sat|²) towards the
+// spacecraft and adds E_c max(0, n̂_ss·ĝ_c)/E_cal to the normalised current of a sensor with
+// normal n̂_ss (ĝ_c: spacecraft → cell). Onboard reduction (ours): the 180 × 288 global
+// grid of the seed becomes a polar grid on the visible Earth disc only, rings of equal
+// nadir angle × sectors as seen from the spacecraft (default 4 × 8 = 32 cells), with ONE
+// reflectivity ρ for the whole Earth. The
+// sensor normals are rotated into N with the current attitude estimate q_BN.
+// Compensation: c_f ← c_f − albedo_f, then the sun-vector algorithm; "iterate once": the
+// attitude estimate is turned by the smallest rotation that takes its predicted Sun onto the
+// compensated measurement, the albedo is predicted again and the algorithm rerun.
+#pragma once
+#include "common/math/quaternion.hpp"
+#include "common/math/types.hpp"
+
+namespace adcs::est::sun {
+
+constexpr int kAlbedoMaxRings = 8;
+constexpr int kAlbedoMaxSectors = 16;
+constexpr int kAlbedoMaxSensors = 12;
+
+struct AlbedoConfig {
+  float reflectivity = 0.3f;         //!< [-] uniform ρ (annual global mean ≈ 0.3)
+  float e_sun_W_m2 = 1361.0f;        //!< [W/m^2] solar irradiance
+  float e_cal_W_m2 = 1361.0f;        //!< [W/m^2] calibration irradiance of the sensors
+  float earth_radius_km = 6371.0f;   //!< [km] spherical Earth
+  int rings = 4;                     //!< [-] ≤ kAlbedoMaxRings
+  int sectors = 8;                   //!< [-] ≤ kAlbedoMaxSectors
+};
+
+/// Predicted albedo contribution to the normalised current of n sensors (normals n_B, body
+/// axes) at spacecraft position r_N_km [km], unit Sun sHat_N, attitude estimate q_BN.
+/// n ≤ kAlbedoMaxSensors. Returns the total Σ E_c [W/m^2] (0 on the night side).
+float predict_albedo(const AlbedoConfig& cfg, const math::Vec3f& r_N_km, const math::Vec3f& sHat_N,
+                     const math::Quatf& q_BN, const math::Vec3f* n_B, int n, float* albedo_c);
+
+/// Attitude estimate turned so that its predicted Sun rotate(q_BN, sHat_N) meets s_meas_B.
+math::Quatf align_sun(const math::Quatf& q_BN, const math::Vec3f& sHat_N, const math::Vec3f& s_meas_B);
+
+}  // namespace adcs::est::sun
