@@ -19,9 +19,12 @@
 
 namespace adcs::drivers {
 
+// Defaults sized for the seed's magnetometer noise (3° angular σ, seed 001 §4.6.1: about
+// 2 uT per axis at 36 uT; two units differ by σ_d ≈ 2.7 uT per axis): 15 uT is 5.6 σ_d, so
+// only gross faults (spikes, offsets, wrong axis) disagree. Tighten with the real noise.
 struct MagVoterConfig {
-  std::int32_t agree_counts = 50;      //!< [counts] 5 uT: two healthy units agree within this
-  std::int32_t history_counts = 100;   //!< [counts] 10 uT: max step from the last output
+  std::int32_t agree_counts = 150;     //!< [counts] 15 uT: two healthy units agree within this
+  std::int32_t history_counts = 200;   //!< [counts] 20 uT: max step from the last output
   std::uint32_t history_max_age_us = 300000;  //!< [us] older history is not trusted
   bool average = true;                 //!< agree: average (true) or take unit A (false)
 };

@@ -4,3 +4,7 @@ adcs_unit_test(drivers_test
 adcs_unit_test(detumble_app_test
   SOURCES detumble_app_test.cpp
   LIBS adcs_fw_adcs1 adcs_fw_adcs2)
+# The same applications on host_sim's device models (protocol and timing match).
+adcs_unit_test(sim_board_app_test
+  SOURCES sim_board_app_test.cpp
+  LIBS adcs_fw_adcs1 adcs_fw_adcs2 adcs_sim_devices)

@@ -37,7 +37,7 @@ struct Board {
   fakes::Gpio en[9];
   fakes::Gpio arb;
   Fault fault[2] = {Fault::kNone, Fault::kNone};
-  std::int16_t stuck_value[3] = {123, -45, 300};
+  std::int16_t stuck_value[3] = {-500, 400, 100};  // > 15 uT from the field: disagreement
   std::mt19937 rng{7};
   std::vector<TimeUs> sample_times;
   int samples_with_coils_on = 0;

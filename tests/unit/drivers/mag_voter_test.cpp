@@ -37,7 +37,7 @@ TEST(MagVoter, PrimaryModeTakesUnitA) {
   MagVoterConfig c{};
   c.average = false;
   MagVoter v(c);
-  const auto o = v.vote(s(300, 0, 0, 100), s(340, 0, 0, 100));  // 40 counts apart: agree
+  const auto o = v.vote(s(300, 0, 0, 100), s(440, 0, 0, 100));  // 140 counts apart: agree
   EXPECT_EQ(v.last_vote(), MagVote::kPrimary);
   EXPECT_EQ(o.b_B[0], 300);
 }
@@ -57,15 +57,15 @@ TEST(MagVoter, OneDeadUnitUsesTheOther) {
 TEST(MagVoter, DisagreementResolvedByHistoryBlamesTheOutlier) {
   MagVoter v;
   ASSERT_TRUE(v.vote(s(300, 100, -400, 0), s(302, 98, -402, 0)).valid);
-  // B jumps by 120 counts (12 uT) on x, A moves by 3: A is consistent with history.
-  const auto o = v.vote(s(304, 101, -401, 100000), s(420, 100, -400, 100000));
+  // B jumps by 400 counts (40 uT) on x, A moves by 3: A is consistent with history.
+  const auto o = v.vote(s(304, 101, -401, 100000), s(700, 100, -400, 100000));
   ASSERT_TRUE(o.valid);
   EXPECT_EQ(v.last_vote(), MagVote::kPickedA);
   EXPECT_EQ(o.b_B[0], 304);
   EXPECT_EQ(v.faults().blamed[1], 1U);
   EXPECT_EQ(v.faults().blamed[0], 0U);
   // Now A is the bad one.
-  const auto o2 = v.vote(s(150, 101, -401, 200000), s(306, 101, -401, 200000));
+  const auto o2 = v.vote(s(0, 101, -401, 200000), s(306, 101, -401, 200000));
   EXPECT_EQ(v.last_vote(), MagVote::kPickedB);
   EXPECT_EQ(o2.b_B[0], 306);
   EXPECT_EQ(v.faults().blamed[0], 1U);
@@ -74,7 +74,7 @@ TEST(MagVoter, DisagreementResolvedByHistoryBlamesTheOutlier) {
 
 TEST(MagVoter, DisagreementWithoutUsableHistoryIsInvalid) {
   MagVoter v;
-  auto o = v.vote(s(300, 0, 0, 0), s(500, 0, 0, 0));  // no history at all
+  auto o = v.vote(s(300, 0, 0, 0), s(500, 0, 0, 0));  // 200 > 150 apart, no history at all
   EXPECT_FALSE(o.valid);
   EXPECT_EQ(v.last_vote(), MagVote::kUnresolved);
   ASSERT_TRUE(v.vote(s(300, 0, 0, 100000), s(300, 0, 0, 100000)).valid);
