@@ -44,7 +44,8 @@ bool Hmc6343::to_body(const Hmc6343Config& cfg, const std::int16_t raw_S[3], std
     c_S[i] = r - cfg.offset_S[i];
   }
   for (int i = 0; i < 3; ++i) {
-    const std::int32_t v = c_S[cfg.map_BS.axis[i] % 3];
+    const std::uint8_t ax = cfg.map_BS.axis[i];
+    const std::int32_t v = c_S[ax < 3 ? ax : i];  // an invalid index falls back to identity
     b_B[i] = cfg.map_BS.sign[i] < 0 ? -v : v;
   }
   return true;
