@@ -85,10 +85,11 @@ std::string range_text(const dict::Range& r, const char* unit) {
   return "[" + std::to_string(r.imin) + ", " + std::to_string(r.imax) + "]" + u;
 }
 
-dict::Value parse_value(const std::string& text, const dict::Range& range, const std::string& what) {
+dict::Value parse_value(const std::string& text, const dict::Range& range, const std::string& what,
+                        const char* unit) {
   dict::Value v;
   v.type = range.type;
-  const std::string rt = std::string(dict::to_string(range.type)) + " " + range_text(range, nullptr);
+  const std::string rt = std::string(dict::to_string(range.type)) + " " + range_text(range, unit);
   char* end = nullptr;
   errno = 0;
   if (range.type == dict::ValueType::F32) {

@@ -24,7 +24,8 @@ const dict::BufferSpec& find_buffer(const std::string& name);
 
 /// Parse text as a value of range.type and check it against the range (UsageError with the
 /// range on failure). what: "argument 'duration' of SAMPLE".
-dict::Value parse_value(const std::string& text, const dict::Range& range, const std::string& what);
+dict::Value parse_value(const std::string& text, const dict::Range& range, const std::string& what,
+                        const char* unit = nullptr);
 std::string range_text(const dict::Range& r, const char* unit);
 /// Value as text (integers exactly, f32 with 9 significant digits).
 std::string value_text(dict::ValueType t, const dict::Value& v);

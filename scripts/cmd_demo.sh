@@ -22,3 +22,14 @@ adcs_demo() {
   fi
   return $rc
 }
+
+# Issue E: after the demo, a short ground session over the loopback bus (scripts/demo_ground.sh).
+# shellcheck source=scripts/demo_ground.sh
+source "$ROOT/scripts/demo_ground.sh"
+eval "adcs_demo_before_ground() $(declare -f adcs_demo | tail -n +2)"
+adcs_demo() {
+  local rc=0
+  adcs_demo_before_ground "$@" || rc=$?
+  demo_ground_session || rc=1
+  return $rc
+}

@@ -1,0 +1,28 @@
+# demo_ground_session: a short ground session over the udp loopback bus (issue E), called at
+# the end of ./adcs demo: start an adcs2 node, ping, ident, uptime, a telecommand, stop it.
+# Needs the host-release build (builds it). Output also goes to out/demo/ground-session.txt.
+demo_ground_session() {
+  adcs_build host-release
+  local node="$ROOT/build/host-release/host_sim/node/adcs_node"
+  local ground="$ROOT/build/host-release/ground/adcs_ground"
+  local bus="udp:${ADCS_DEMO_BUS_PORT:-27400}"
+  local out="$ROOT/out/demo/ground-session.txt"
+  mkdir -p "$(dirname "$out")"
+  step "ground session on $bus: adcs2 node, ping, ident, uptime, stop"
+  "$node" --board adcs2 --bus "$bus" >"$out.node" 2>&1 &
+  local npid=$! i=0 rc=0
+  while ! grep -q "adcs_node: ready" "$out.node" 2>/dev/null && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+  {
+    cat "$out.node"
+    "$ground" --bus "$bus" ping --count 3 adcs2 &&
+    "$ground" --bus "$bus" ident adcs2 &&
+    "$ground" --bus "$bus" uptime adcs2 &&
+    "$ground" --bus "$bus" send adcs2 DETUMBLE &&
+    "$ground" --bus "$bus" watch --count 1 adcs2 | tail -n +2
+  } 2>&1 | tee "$out" || rc=1
+  kill -TERM "$npid" 2>/dev/null
+  wait "$npid" || rc=1
+  tail -1 "$out.node" | tee -a "$out"
+  rm -f "$out.node"
+  return $rc
+}

@@ -1,0 +1,20 @@
+# Issue E: dictionary decoder tests, the generated-file freshness check, and the
+# cross-process ground/node tests on the udp loopback bus (CSP v1 and v2).
+find_package(nlohmann_json 3 REQUIRED)
+adcs_unit_test(dictionary_test SOURCES dictionary_test.cpp LIBS adcs_common nlohmann_json::nlohmann_json)
+
+adcs_unit_test(ground_cli_test SOURCES ground_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(ground_cli_test PRIVATE
+  ADCS_NODE_BIN="$<TARGET_FILE:adcs_node>" ADCS_GROUND_BIN="$<TARGET_FILE:adcs_ground>"
+  ADCS_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(ground_cli_test adcs_node adcs_ground)
+
+if(EXISTS /usr/bin/python3)
+  add_test(NAME dictionary.fresh
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/gen_dictionary.py --check)
+endif()
+
+# cfp_check: candump capture -> CFP decode check (shipped into the vcan VM, tests/vcan).
+add_executable(cfp_check cfp_check.cpp)
+adcs_host_flags(cfp_check)
+target_link_libraries(cfp_check PRIVATE adcs_can_protocol)

@@ -1,0 +1,238 @@
+// Cross-process ground/node test on the udp loopback bus: starts adcs_node in the
+// background, runs adcs_ground --json against it and checks the decoded results, for CSP v1
+// and v2. References: the dictionary (hash, ranges, Table H.1 states), the project version
+// (CMake PROJECT_VERSION), Vallado's SGP4-VER TLE (epoch 00179.78495062).
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "can_protocol/dictionary/dictionary_gen.hpp"
+
+namespace {
+
+struct Out {
+  int rc = -1;
+  std::string out;
+  nlohmann::json json() const {
+    const auto nl = out.find('\n');
+    return nlohmann::json::parse(out.substr(0, nl), nullptr, false);
+  }
+};
+
+Out run(const std::string& args) {
+  const std::string cmd = std::string(ADCS_GROUND_BIN) + " " + args + " 2>/dev/null";
+  Out r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) {
+    return r;
+  }
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) {
+    r.out.append(buf, n);
+  }
+  const int st = ::pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+// A port per test (ctest may run the tests of this binary in parallel), below 32768.
+int port_for_test() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::size_t h = std::hash<std::string>{}(std::string(info->test_suite_name()) + info->name());
+  return 20000 + static_cast<int>(h % 700u) * 16;
+}
+
+class GroundCli : public ::testing::TestWithParam<int> {
+ protected:
+  void SetUp() override {
+    port_ = port_for_test();
+    bus_ = "--bus udp:" + std::to_string(port_) + " --csp-version " + std::to_string(GetParam());
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    pid_ = ::fork();
+    ASSERT_GE(pid_, 0);
+    if (pid_ == 0) {
+      ::dup2(fds[1], 1);
+      ::close(fds[0]);
+      const std::string bus = "udp:" + std::to_string(port_);
+      const std::string ver = std::to_string(GetParam());
+      ::execl(ADCS_NODE_BIN, ADCS_NODE_BIN, "--board", "adcs2", "--bus", bus.c_str(), "--csp-version",
+              ver.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    // Wait for the ready line (bounded: the node prints it once it listens on the bus).
+    std::string got;
+    pollfd pfd{fds[0], POLLIN, 0};
+    while (got.find('\n') == std::string::npos && ::poll(&pfd, 1, 20000) > 0) {
+      char c[256];
+      const ssize_t n = ::read(fds[0], c, sizeof c);
+      if (n <= 0) {
+        break;
+      }
+      got.append(c, static_cast<std::size_t>(n));
+    }
+    ::close(fds[0]);
+    ASSERT_NE(got.find("adcs_node: ready board=adcs2 address=5"), std::string::npos) << got;
+  }
+
+  void TearDown() override {
+    if (pid_ > 0) {
+      int st = 0;
+      if (::waitpid(pid_, &st, WNOHANG) == 0) {
+        ::kill(pid_, SIGTERM);
+        ASSERT_EQ(::waitpid(pid_, &st, 0), pid_);
+      }
+      EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << "node exit status " << st;
+    }
+  }
+
+  Out ground(const std::string& args) { return run(bus_ + " --json " + args); }
+
+  int port_ = 0;
+  std::string bus_;
+  pid_t pid_ = -1;
+};
+
+TEST_P(GroundCli, PingPrintsRtt) {
+  const Out r = ground("ping adcs2");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const auto j = r.json();
+  ASSERT_TRUE(j.contains("rtt_ms")) << r.out;
+  EXPECT_GT(j["rtt_ms"].get<double>(), 0.0);
+  EXPECT_EQ(j["size"], 8);
+  // By address too, 200 bytes (25-26 CAN frames per direction).
+  const Out r2 = ground("ping --size 200 5");
+  ASSERT_EQ(r2.rc, 0) << r2.out;
+  EXPECT_EQ(r2.json()["size"], 200);
+}
+
+TEST_P(GroundCli, IdentReportsFirmwareVersionAndDictionaryHash) {
+  const Out r = ground("ident adcs2");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const auto j = r.json();
+  EXPECT_EQ(j["hostname"], "adcs2");
+  EXPECT_EQ(j["firmware_version"], ADCS_PROJECT_VERSION);
+  char h[16];
+  std::snprintf(h, sizeof h, "0x%08X", adcs::dict::kDictionaryHash);
+  EXPECT_EQ(j["dictionary_hash"], h);
+  EXPECT_EQ(j["dictionary_match"], true);
+}
+
+TEST_P(GroundCli, UptimeCountsSecondsSinceStart) {
+  const Out r = ground("uptime adcs2");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  // The node was started by SetUp: well under a minute ago.
+  EXPECT_LT(r.json()["uptime_s"].get<int>(), 60);
+}
+
+TEST_P(GroundCli, UnknownCommandIsAUsageError) {
+  const Out r = ground("send adcs2 NO_SUCH_COMMAND");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.json()["kind"], "usage");
+  EXPECT_NE(r.json()["error"].get<std::string>().find("unknown command 'NO_SUCH_COMMAND'"), std::string::npos);
+  EXPECT_EQ(ground("frobnicate adcs2").rc, 2);
+  EXPECT_EQ(ground("ping adcs9").rc, 2);
+}
+
+TEST_P(GroundCli, OutOfRangeArgumentNamesTheRange) {
+  // Table H.1: SAMPLE duration 0000-6000 s.
+  const Out r = ground("send adcs2 SAMPLE 6001");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.json()["error"].get<std::string>().find("[0, 6000] s"), std::string::npos) << r.out;
+  const Out t = ground("send adcs2 SAMPLE ten");
+  EXPECT_EQ(t.rc, 2);
+  EXPECT_NE(t.json()["error"].get<std::string>().find("not an integer"), std::string::npos) << t.out;
+  EXPECT_EQ(ground("set adcs2 test_gain 10.5").rc, 2);
+  EXPECT_EQ(ground("set adcs2 firmware_version 1").rc, 2);
+}
+
+TEST_P(GroundCli, AbsentNodeTimesOut) {
+  const Out r = ground("--timeout 0.3 ping adcs1");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.json()["kind"], "timeout");
+  EXPECT_NE(r.json()["error"].get<std::string>().find("no reply from adcs1"), std::string::npos);
+}
+
+TEST_P(GroundCli, StateCheckNacksAndTransitions) {
+  // Initial STANDBY: POINTING needs DETUMBLE (Table H.1) -> NACK, exit 1.
+  const Out nack = ground("send adcs2 POINTING");
+  EXPECT_EQ(nack.rc, 1);
+  EXPECT_EQ(nack.json()["kind"], "nack");
+  EXPECT_EQ(ground("send adcs2 DETUMBLE").rc, 0);
+  EXPECT_EQ(ground("send adcs2 POINTING").rc, 0);
+  const Out w = ground("watch adcs2 --count 1");
+  ASSERT_EQ(w.rc, 0) << w.out;
+  EXPECT_EQ(w.json()["state_name"], "POINTING");
+  EXPECT_EQ(w.json()["commands_rejected"], 1);
+  EXPECT_EQ(w.json()["commands_accepted"], 2);
+}
+
+TEST_P(GroundCli, ParametersAndEchoRoundTrip) {
+  EXPECT_EQ(ground("get adcs2 default_adcs").json()["value"], 1);  // Table H.2 default
+  const Out s = ground("set adcs2 test_gain 2.25");
+  ASSERT_EQ(s.rc, 0) << s.out;
+  EXPECT_EQ(ground("get adcs2 test_gain").json()["value"], 2.25);
+  EXPECT_EQ(ground("send adcs2 USE_MAGNETORQUER_SET 2").rc, 0);
+  EXPECT_EQ(ground("get adcs2 magnetorquer_set").json()["value"], 2);
+  EXPECT_EQ(ground("send adcs2 DIS_DRIVER 1").rc, 0);  // default mask 7 -> 6
+  EXPECT_EQ(ground("get adcs2 drivers_enabled").json()["value"], 6);
+  const Out e = ground("send adcs2 TEST_ECHO -7 0.5");
+  ASSERT_EQ(e.rc, 0) << e.out;
+  EXPECT_EQ(e.json()["reply"]["a"], -7);
+  EXPECT_EQ(e.json()["reply"]["x"], 0.5);
+}
+
+TEST_P(GroundCli, DumpTimeSyncAndTleUpload) {
+  ASSERT_EQ(ground("send adcs2 SAMPLE 5").rc, 0);
+  const Out d = ground("dump adcs2 housekeeping");
+  ASSERT_EQ(d.rc, 0) << d.out;
+  const std::string csv = d.json()["csv"];
+  EXPECT_EQ(csv.rfind("uptime_s,state,control_cycles,rx_packets\n", 0), 0u) << csv;
+  EXPECT_GE(d.json()["rows"].get<int>(), 1);
+  const Out t = ground("time-sync adcs2");
+  ASSERT_EQ(t.rc, 0) << t.out;
+  EXPECT_EQ(t.json()["node_had_time"], false);
+  const std::string tle = "/tmp/adcs_ground_test_" + std::to_string(port_) + ".tle";
+  {
+    std::ofstream f(tle);
+    f << "00005\n1 00005U 58002B   00179.78495062  .00000023  00000-0  28098-4 0  4753\n"
+         "2 00005  34.2682 348.7242 1859667 331.7664  19.3264 10.82419157413667\n";
+  }
+  const Out u = ground("tle-upload adcs2 " + tle);
+  ASSERT_EQ(u.rc, 0) << u.out;
+  EXPECT_EQ(u.json()["epoch_year"], 0);
+  EXPECT_DOUBLE_EQ(u.json()["epoch_day"].get<double>(), 179.784);  // 179.78495062 to 1e-3
+  {
+    std::ofstream f(tle);
+    f << "1 00005U 58002B   00179.78495062  .00000023  00000-0  28098-4 0  4754\n"
+         "2 00005  34.2682 348.7242 1859667 331.7664  19.3264 10.82419157413667\n";
+  }
+  const Out bad = ground("tle-upload adcs2 " + tle);
+  EXPECT_EQ(bad.rc, 2);
+  EXPECT_NE(bad.json()["error"].get<std::string>().find("bad format"), std::string::npos) << bad.out;
+  std::remove(tle.c_str());
+}
+
+TEST_P(GroundCli, RebootMagicStopsTheNodeCleanly) {
+  ASSERT_EQ(ground("reboot adcs2").rc, 0);
+  int st = 0;
+  ASSERT_EQ(::waitpid(pid_, &st, 0), pid_);  // the node exits by itself (no kill)
+  pid_ = -1;
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(CspVersions, GroundCli, ::testing::Values(1, 2),
+                         [](const auto& p) { return "v" + std::to_string(p.param); });
+
+}  // namespace
