@@ -2,7 +2,8 @@
 # Build and run the libFuzzer harnesses of tests/fuzz/ (issue E deliverable 7).
 #   scripts/fuzz.sh [--short] [--runs N | --seconds S] [--seeds] [HARNESS...]
 # Configures build/fuzz with clang (-DADCS_FUZZ=ON, ASan+UBSan), builds the harnesses and
-# runs each one for N executions (default 1e7; --short: 2e5 or 20 s, whichever first).
+# runs each one for N executions (default 1e7; --short: 2e5 or 20 s, whichever first),
+# all harnesses in parallel (ADCS_FUZZ_SERIAL=1 for one at a time).
 # Seeds: tests/fuzz/corpus/<harness>/ (read only); new inputs go to build/fuzz/work/<harness>/,
 # crash reproducers to build/fuzz/artifacts/. Prints one VERIFY row per harness.
 # --seeds regenerates the checked-in seed corpora from valid encodings and exits.
@@ -60,36 +61,52 @@ fi
 max_len() {
   case "$1" in
     csp_header) echo 64 ;;
-    *) echo 2048 ;;
+    *) echo 512 ;;  # a 256-byte packet is 33 frames = 463 bytes of records
   esac
 }
 
-status=0
-mkdir -p "$BUILD/artifacts"
-for h in "${selected[@]}"; do
-  work="$BUILD/work/$h"
+# run_one HARNESS: one libFuzzer run; writes "$BUILD/$h.result" (execs seconds exit-status).
+run_one() {
+  local h=$1 work="$BUILD/work/$1" log="$BUILD/$1.log" rc=0 start end execs
   mkdir -p "$work"
-  log="$BUILD/$h.log"
-  args=(-max_len="$(max_len "$h")" -timeout=10 -print_final_stats=1
-        -artifact_prefix="$BUILD/artifacts/$h-")
+  local args=(-max_len="$(max_len "$h")" -timeout=10 -print_final_stats=1
+              -artifact_prefix="$BUILD/artifacts/$h-")
   [ "$runs" != 0 ] && args+=(-runs="$runs")
   [ "$seconds" != 0 ] && args+=(-max_total_time="$seconds")
   echo "==> fuzz $h (${args[*]})"
   start=$(date +%s.%N)
-  rc=0
   "$BUILD/tests/fuzz/fuzz_$h" "${args[@]}" "$work" "$ROOT/tests/fuzz/corpus/$h" >"$log" 2>&1 || rc=$?
   end=$(date +%s.%N)
   execs=$(awk '/stat::number_of_executed_units/{print $NF}' "$log" | tail -1)
-  execs=${execs:-0}
+  echo "${execs:-0} $(awk -v a="$start" -v b="$end" 'BEGIN{printf "%.1f", b-a}') $rc" >"$BUILD/$h.result"
+}
+
+status=0
+mkdir -p "$BUILD/artifacts"
+# The harnesses run in parallel (ADCS_FUZZ_SERIAL=1: one after the other).
+pids=()
+for h in "${selected[@]}"; do
+  rm -f "$BUILD/$h.result"
+  if [ "${ADCS_FUZZ_SERIAL:-0}" = 1 ]; then
+    run_one "$h"
+  else
+    run_one "$h" &
+    pids+=($!)
+  fi
+done
+for p in "${pids[@]}"; do
+  wait "$p" || true
+done
+for h in "${selected[@]}"; do
+  log="$BUILD/$h.log"
+  read -r execs wall rc <"$BUILD/$h.result" || { execs=0; wall=0; rc=99; }
   crashes=0
   if [ "$rc" != 0 ] || grep -qE 'ERROR: (AddressSanitizer|libFuzzer)|runtime error:|SUMMARY:' "$log"; then
     crashes=1
-    status=1
     tail -40 "$log"
   fi
-  wall=$(awk -v a="$start" -v b="$end" 'BEGIN{printf "%.1f", b-a}')
-  rate=$(awk -v n="$execs" -v a="$start" -v b="$end" 'BEGIN{printf "%.0f", n/(b-a)}')
-  echo "    $execs execs in $wall s ($rate execs/s), exit $rc, log $log"
+  rate=$(awk -v n="$execs" -v w="$wall" 'BEGIN{printf "%.0f", (w > 0 ? n / w : 0)}')
+  echo "    $h: $execs execs in $wall s ($rate execs/s wall), exit $rc, log $log"
   target="0 crashes"
   pass=PASS
   if [ "$tier" = full ] && [ "$runs" != 0 ]; then
