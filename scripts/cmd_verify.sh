@@ -13,6 +13,9 @@ adcs_verify() {
   grep -ho 'VERIFY|.*' "$out/ctest.log" | sort -u >>"$out/rows.txt" || true
   step "board items"
   verify_board_items >>"$out/rows.txt"
+  step "fuzzing: 1e7 executions per harness (./adcs fuzz)"
+  "$ROOT/scripts/fuzz.sh" >"$out/fuzz.log" 2>&1 || true
+  grep -ho 'VERIFY|.*' "$out/fuzz.log" >>"$out/rows.txt" || echo "VERIFY|E.fuzz|see $out/fuzz.log|>= 1e7 execs, 0 crashes|FAIL|full" >>"$out/rows.txt"
   {
     echo "| item | measured | target | result | size |"
     echo "|---|---|---|---|---|"
