@@ -5,7 +5,9 @@
 #pragma once
 #include <cstdint>
 
+#include "common/core/stamped.hpp"
 #include "common/fixed/q_format.hpp"
+#include "common/math/types.hpp"
 #include "drivers/magnetometer/hmc6343.hpp"
 
 namespace adcs::drivers {
@@ -33,6 +35,15 @@ inline float counts_to_T(std::int32_t counts, std::int32_t lsb_nT) {
 /// counts -> microtesla (float, ADCS2's B-dot input).
 inline float counts_to_uT(std::int32_t counts, std::int32_t lsb_nT) {
   return static_cast<float>(counts) * (static_cast<float>(lsb_nT) * 1.0e-3f);
+}
+
+/// Sample -> SI field b_B [T] with its time and validity (ADCS2: estimation input).
+inline Stamped<math::Vec3f> field_T(const MagCounts& m, std::int32_t lsb_nT) {
+  Stamped<math::Vec3f> s{};
+  s.value = math::Vec3f(counts_to_T(m.b_B[0], lsb_nT), counts_to_T(m.b_B[1], lsb_nT), counts_to_T(m.b_B[2], lsb_nT));
+  s.t_us = m.t_us;
+  s.valid = m.valid;
+  return s;
 }
 
 }  // namespace adcs::drivers

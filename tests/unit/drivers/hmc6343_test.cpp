@@ -173,3 +173,21 @@ TEST(Hmc6343, AbsentUnit) {
   EXPECT_FALSE(s.valid);
   EXPECT_EQ(s.error, MagError::kAbsent);
 }
+
+TEST(Hmc6343, StampedSiFieldForEstimation) {
+  adcs::drivers::MagCounts m{};
+  m.b_B[0] = 200;
+  m.b_B[1] = -50;
+  m.b_B[2] = 300;
+  m.t_us = 1234567;
+  m.valid = true;
+  const auto b = adcs::drivers::field_T(m, 100);
+  EXPECT_TRUE(b.valid);
+  EXPECT_EQ(b.t_us, 1234567U);
+  // two float roundings (lsb product, count product): <= 2^-23 relative = 3.6e-12 T at 30 uT
+  EXPECT_NEAR(b.value.x(), 20e-6f, 4e-12f);
+  EXPECT_NEAR(b.value.y(), -5e-6f, 4e-12f);
+  EXPECT_NEAR(b.value.z(), 30e-6f, 4e-12f);
+  m.valid = false;
+  EXPECT_FALSE(adcs::drivers::field_T(m, 100).valid);
+}
