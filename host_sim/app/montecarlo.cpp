@@ -27,7 +27,7 @@ std::string run_dir(const std::string& out, int i) {
   return out + "/runs/" + buf;
 }
 
-bool is_timing(const std::string& k) { return k == "wall_time_s" || k == "speed_factor"; }
+bool is_timing(const std::string& k) { return k == "wall_time_s" || k == "speed_factor" || k == "cpu_time_s"; }
 
 /// Numeric metrics of one summary, arrays flattened to name[i].
 void numeric_metrics(const Json& s, std::map<std::string, double>& out, std::vector<std::string>& order) {
@@ -88,6 +88,7 @@ Json histogram(const std::vector<double>& v) {
 Json strip_timing(Json s) {
   s.erase("wall_time_s");
   s.erase("speed_factor");
+  s.erase("cpu_time_s");
   return s;
 }
 

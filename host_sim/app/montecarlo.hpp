@@ -3,7 +3,7 @@
 // Each run writes DIR/runs/run_NNNNN/summary.json; aggregate() reads whatever runs the given
 // folders hold (shards merge by pointing it at all of them) and writes stats.json /
 // stats.csv: mean, std (n − 1), min, p50, p95, max (linear interpolation, as numpy) and a
-// 10-bin histogram of every numeric metric. wall_time_s and speed_factor are machine timing:
+// 10-bin histogram of every numeric metric. wall_time_s, speed_factor, cpu_time_s are timing:
 // they go to a separate "timing" block so the statistics of a campaign are reproducible.
 #pragma once
 #include <cstdint>

@@ -26,6 +26,10 @@ struct LogRow {
   double coil_power_mW = 0.0;                     //!< coils + drivers, period average
   double board_power_mW = 0.0;
   const char* mode = "none";
+  // firmware (first board in sim.boards; zeros without boards)
+  math::Vec3d fw_b_B_nT = math::Vec3d::Zero();   //!< [nT] voted magnetometer field
+  math::Vec3d fw_m_B_Am2 = math::Vec3d::Zero();  //!< [A m^2] commanded dipole (B-dot output)
+  int fw_detumbled = 0;                          //!< detumble-done flag
 };
 
 class CsvLog {

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "common/core/stamped.hpp"
+#include "drivers/hbridge/hbridge.hpp"
+#include "firmware/common/detumble_chain.hpp"
 #include "host_sim/devices/device_truth.hpp"
 #include "host_sim/devices/sim_actuators.hpp"
 #include "host_sim/devices/sim_board.hpp"
@@ -22,8 +24,13 @@ class FirmwareNode {
   virtual SimBoard& board() = 0;
   /// Sets the board clock to t_us and runs one pass of the main loop (due slots).
   virtual void poll_at(TimeUs t_us) = 0;
-  /// Operating mode name ("none" until firmware modes exist, issue F).
-  virtual const char* mode() const { return "none"; }
+  /// Operating mode name: "detumble" while the detumble chain is enabled (the mode flag
+  /// until issue F brings modes), else "none".
+  virtual const char* mode() const = 0;
+  /// Actuation edges of the current period [us, board time]: coils off, magnetometer window.
+  virtual drivers::ActuationWindow window() const = 0;
+  /// The detumble chain's telemetry (measured field, commanded dipole, detumbled flag).
+  virtual const fw::DetumbleTelemetry& telemetry() const = 0;
   /// [mW] board electronics power (processor, transceiver, sensors), not the coils.
   virtual double board_power_mW() const = 0;
   virtual std::uint32_t control_cycles() const = 0;

@@ -1,7 +1,9 @@
 #include "host_sim/runner/runner.hpp"
 
+#include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,8 +22,9 @@ namespace adcs::sim {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
-constexpr TimeUs kPeriodUs = 100000;   // firmware control period
-constexpr TimeUs kSlowPhaseUs = 50000; // 1 Hz slot phase (kSlowOffsetUs)
+constexpr TimeUs kPeriodUs = 100000;    // firmware control period (kControlPeriodUs)
+constexpr TimeUs kSlowPhaseUs = 50000;  // 1 Hz slot phase (kSlowOffsetUs)
+constexpr double kDetumbledDegS = 0.3;  // seed 001 Table 7.1: every axis below ±0.3 deg/s
 
 class Progress {
  public:
@@ -46,18 +49,6 @@ class Progress {
   double next_pct_ = 0.0;
 };
 
-/// Actuation of one period from the coil models. SimActuators reports the window-average
-/// dipole, so the period is one segment holding that average (the torque of a constant
-/// dipole is linear in m, so this is exact for the period-average torque).
-PeriodActuation actuation(SimActuators& act, double period_s, const math::Vec3d& scale) {
-  const ActuatorOutput o = act.evaluate(period_s);
-  PeriodActuation a;
-  a.segments.push_back({period_s, o.dipole_B.cwiseProduct(scale)});
-  a.coil_power_W = o.coil_power_total_W;
-  a.driver_power_W = o.driver_power_total_W;
-  return a;
-}
-
 DeviceTruth device_truth(double t, const math::Vec3d& b_B, const RigidBodyState& x,
                          const math::Mat3d& dcm_BN, const EnvSample& es) {
   DeviceTruth d;
@@ -71,6 +62,122 @@ DeviceTruth device_truth(double t, const math::Vec3d& b_B, const RigidBodyState&
   return d;
 }
 
+/// Everything the physics accumulates over the run.
+struct Totals {
+  double e_coil = 0.0, e_driver = 0.0, e_board = 0.0, t_sunlit = 0.0;  // [J], [J], [J], [s]
+  double max_rate = 0.0, min_alt = 1e30, max_alt = 0.0;
+  double truth_settled_s = 0.0;  // last time some axis was above kDetumbledDegS
+  double fw_settled_s = 0.0;     // last time the firmware's detumbled flag was false
+  bool truth_ever_above = false;
+};
+
+/// One control period [t, t + 0.1 s): polls the boards at t, at every actuation edge of the
+/// period (coils off, magnetometer window) and at the 1 Hz slot phase; integrates the rigid
+/// body between those instants with the coil dipole SimActuators reports for each segment
+/// and the disturbance torque of t held. The device models see the truth at each poll.
+class PeriodStepper {
+ public:
+  PeriodStepper(const Scenario& sc, const Inertia& inertia, SimActuators& act,
+                std::vector<std::unique_ptr<FirmwareNode>>& nodes)
+      : sc_(sc), inertia_(inertia), act_(act), nodes_(nodes) {}
+
+  /// Period k; m_avg, p_avg: period-average dipole [A m^2] and power [W] (coils + drivers).
+  void run(std::int64_t k, RigidBodyState& x, const EnvSample& es, const math::Vec3d& tau_dist, Totals& tot,
+           math::Vec3d& m_avg, double& p_avg) {
+    const TimeUs t0 = static_cast<TimeUs>(k) * kPeriodUs;
+    es_ = &es;
+    poll_all(t0, x);
+    events_.clear();
+    events_.push_back(t0 + kSlowPhaseUs);
+    for (const auto& n : nodes_) {
+      const drivers::ActuationWindow w = n->window();
+      if (!w.valid) continue;
+      for (TimeUs e : {w.t_off_us, w.t_measure_us})
+        if (e > t0 && e < t0 + kPeriodUs) events_.push_back(e);
+    }
+    std::sort(events_.begin(), events_.end());
+    events_.erase(std::unique(events_.begin(), events_.end()), events_.end());
+    TimeUs cur = t0;
+    m_sum_ = math::Vec3d::Zero();
+    e_sum_ = 0.0;
+    for (TimeUs e : events_) {
+      segment(cur, e, x, tau_dist, tot);
+      poll_all(e, x);
+      cur = e;
+    }
+    segment(cur, t0 + kPeriodUs, x, tau_dist, tot);
+    m_avg = m_sum_ / sc_.control_period_s;
+    p_avg = e_sum_ / sc_.control_period_s;
+  }
+
+ private:
+  void poll_all(TimeUs t_us, const RigidBodyState& x) {
+    if (nodes_.empty()) return;
+    const double t = static_cast<double>(t_us) * 1e-6;
+    const math::Mat3d dcm_BN = math::to_dcm(x.q_BN);
+    const DeviceTruth truth = device_truth(t, dcm_BN * es_->env.b_N, x, dcm_BN, *es_);
+    for (auto& n : nodes_) {
+      n->board().update_truth(truth);
+      n->poll_at(t_us);
+    }
+  }
+
+  void segment(TimeUs a, TimeUs b, RigidBodyState& x, const math::Vec3d& tau_dist, Totals& tot) {
+    const double dt = static_cast<double>(b - a) * 1e-6;
+    const ActuatorOutput o = act_.evaluate(dt);
+    const math::Vec3d m = o.dipole_B.cwiseProduct(sc_.actuators.dipole_scale);
+    const math::Vec3d b_B = math::rotate(x.q_BN, es_->env.b_N);
+    step(x, inertia_, tau_dist + magnetic_torque(m, b_B), dt, sc_.integrator);
+    tot.e_coil += o.coil_power_total_W * dt;
+    tot.e_driver += o.driver_power_total_W * dt;
+    m_sum_ += m * dt;
+    e_sum_ += o.total_power_W * dt;
+  }
+
+  const Scenario& sc_;
+  const Inertia& inertia_;
+  SimActuators& act_;
+  std::vector<std::unique_ptr<FirmwareNode>>& nodes_;
+  const EnvSample* es_ = nullptr;
+  std::vector<TimeUs> events_;
+  math::Vec3d m_sum_ = math::Vec3d::Zero();
+  double e_sum_ = 0.0;
+};
+
+LogRow truth_row(double t, const RigidBodyState& x, const EnvSample& es, const math::Vec3d& tau_dist) {
+  const math::Mat3d dcm_BN = math::to_dcm(x.q_BN);
+  LogRow row;
+  row.t_s = t;
+  row.q_BN = x.q_BN;
+  row.omega_BN_B = x.omega_BN_B;
+  row.r_N = es.env.r_N;
+  row.altitude = es.altitude;
+  row.b_B = dcm_BN * es.env.b_N;
+  row.sun_B = dcm_BN * es.env.sun_N;
+  row.illumination = es.env.illumination;
+  row.albedo_B = dcm_BN * es.albedo_N;
+  row.density = es.env.density;
+  row.tau_dist_B = tau_dist;
+  return row;
+}
+
+void firmware_columns(const FirmwareNode& n, LogRow& row) {
+  const fw::DetumbleTelemetry& tm = n.telemetry();
+  for (int i = 0; i < 3; ++i) {
+    row.fw_b_B_nT[i] = tm.b_B_nT[i];
+    row.fw_m_B_Am2[i] = tm.m_B_uAm2[i] * 1e-6;
+  }
+  row.fw_detumbled = tm.detumbled ? 1 : 0;
+  row.mode = n.mode();
+}
+
+/// CPU time of the calling thread [s] (Monte Carlo runs share the process).
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 }  // namespace
 
 void write_json(const std::string& path, const nlohmann::ordered_json& j) {
@@ -81,6 +188,7 @@ void write_json(const std::string& path, const nlohmann::ordered_json& j) {
 
 nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_s();
   EnvironmentModel envm(sc.env);
   SpacecraftConfig truth_cfg = sc.spacecraft;
   truth_cfg.inertia_B = truth_inertia(sc);
@@ -94,6 +202,7 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   SimActuators actuators(act_cfg, 0.0);
   std::vector<std::unique_ptr<FirmwareNode>> nodes;
   for (const std::string& b : sc.boards) nodes.push_back(make_firmware_node(b, sc, actuators));
+  PeriodStepper stepper(sc, inertia, actuators, nodes);
 
   std::unique_ptr<CsvLog> log;
   if (!opt.out_dir.empty() && opt.write_log) log = std::make_unique<CsvLog>(opt.out_dir + "/log.csv");
@@ -101,95 +210,82 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   const double dt = sc.control_period_s;
   const auto periods = static_cast<std::int64_t>(std::llround(sc.duration_s / dt));
   const auto log_every = static_cast<std::int64_t>(std::llround(sc.log_period_s / dt));
-  Progress progress(opt.progress, periods * dt);
-  double e_coil = 0.0, e_driver = 0.0, e_board = 0.0, t_sunlit = 0.0;
-  double max_rate = x.omega_BN_B.norm(), min_alt = 1e30, max_alt = 0.0;
-  const char* mode = "none";
+  const double realtime = opt.realtime_factor > 0.0 ? opt.realtime_factor : sc.realtime_factor;
+  Progress progress(opt.progress, static_cast<double>(periods) * dt);
+  Totals tot;
+  tot.max_rate = x.omega_BN_B.norm();
+  double board_mW = 0.0;
+  for (const auto& n : nodes) board_mW += n->board_power_mW();
 
   for (std::int64_t k = 0; k < periods; ++k) {
     const double t = static_cast<double>(k) * dt;
-    const TimeUs t_us = static_cast<TimeUs>(k) * kPeriodUs;
     const EnvSample& es = envm.evaluate(t);
-    const math::Mat3d dcm_BN = math::to_dcm(x.q_BN);
-    const math::Vec3d b_B = dcm_BN * es.env.b_N;
+    const math::Vec3d tau_dist = disturbance_torques(truth_cfg, x.q_BN, es.env).total_B();
+    const bool log_now = log && k % log_every == 0;
+    LogRow row;
+    if (log_now) row = truth_row(t, x, es, tau_dist);
 
-    double board_mW = 0.0;
-    const DeviceTruth truth = device_truth(t, b_B, x, dcm_BN, es);
-    for (auto& n : nodes) {
-      n->board().update_truth(truth);
-      n->poll_at(t_us);
-      n->poll_at(t_us + kSlowPhaseUs);
-      board_mW += n->board_power_mW();
-      mode = n->mode();
+    if ((x.omega_BN_B * kDeg).cwiseAbs().maxCoeff() >= kDetumbledDegS) {
+      tot.truth_settled_s = t;
+      tot.truth_ever_above = true;
     }
-    const PeriodActuation act = actuation(actuators, dt, sc.actuators.dipole_scale);
-    const DisturbanceTorques dist = disturbance_torques(truth_cfg, x.q_BN, es.env);
-    const math::Vec3d tau_dist = dist.total_B();
+    math::Vec3d m_avg;
+    double p_avg = 0.0;
+    stepper.run(k, x, es, tau_dist, tot, m_avg, p_avg);
+    if (!nodes.empty() && !nodes.front()->telemetry().detumbled) tot.fw_settled_s = t + dt;
 
-    if (log && k % log_every == 0) {
-      LogRow row;
-      row.t_s = t;
-      row.q_BN = x.q_BN;
-      row.omega_BN_B = x.omega_BN_B;
-      row.r_N = es.env.r_N;
-      row.altitude = es.altitude;
-      row.b_B = b_B;
-      row.sun_B = dcm_BN * es.env.sun_N;
-      row.illumination = es.env.illumination;
-      row.albedo_B = dcm_BN * es.albedo_N;
-      row.density = es.env.density;
-      row.tau_dist_B = tau_dist;
-      math::Vec3d m_avg = math::Vec3d::Zero();
-      for (const auto& s : act.segments) m_avg += s.dipole_B * (s.dt_s / dt);
+    if (log_now) {
       row.m_B = m_avg;
-      row.coil_power_mW = (act.coil_power_W + act.driver_power_W) * 1e3;
+      row.coil_power_mW = p_avg * 1e3;
       row.board_power_mW = board_mW;
-      row.mode = mode;
+      if (!nodes.empty()) firmware_columns(*nodes.front(), row);
       log->write(row);
     }
-
-    for (const auto& s : act.segments) {
-      const math::Vec3d tau = tau_dist + magnetic_torque(s.dipole_B, b_B);
-      step(x, inertia, tau, s.dt_s, sc.integrator);
-    }
-    e_coil += act.coil_power_W * dt;
-    e_driver += act.driver_power_W * dt;
-    e_board += board_mW * 1e-3 * dt;
-    t_sunlit += es.env.illumination * dt;
-    max_rate = std::fmax(max_rate, x.omega_BN_B.norm());
-    min_alt = std::fmin(min_alt, es.altitude);
-    max_alt = std::fmax(max_alt, es.altitude);
+    tot.e_board += board_mW * 1e-3 * dt;
+    tot.t_sunlit += es.env.illumination * dt;
+    tot.max_rate = std::fmax(tot.max_rate, x.omega_BN_B.norm());
+    tot.min_alt = std::fmin(tot.min_alt, es.altitude);
+    tot.max_alt = std::fmax(tot.max_alt, es.altitude);
 
     if ((k & 1023) == 0) progress.update(t);
-    if (sc.realtime_factor > 0.0 || opt.realtime_factor > 0.0) {
-      const double f = opt.realtime_factor > 0.0 ? opt.realtime_factor : sc.realtime_factor;
-      std::this_thread::sleep_until(wall0 + std::chrono::duration<double>((t + dt) / f));
-    }
+    if (realtime > 0.0) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>((t + dt) / realtime));
   }
-  progress.update(periods * dt);
+  const double t_end = static_cast<double>(periods) * dt;
+  progress.update(t_end);
   progress.done();
 
-  const double t_end = periods * dt;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const math::Vec3d w = x.omega_BN_B * kDeg;
+  const bool truth_done = (w.cwiseAbs().maxCoeff() < kDetumbledDegS);
+  const double per = t_end > 0.0 ? 1e3 / t_end : 0.0;
   nlohmann::ordered_json j;
   j["sim_time_s"] = t_end;
   j["wall_time_s"] = wall;
   j["speed_factor"] = wall > 0.0 ? t_end / wall : 0.0;
+  j["cpu_time_s"] = thread_cpu_s() - cpu0;
   j["orbit_period_s"] = envm.orbit_period_s();
   j["orbits"] = envm.orbit_period_s() > 0.0 ? t_end / envm.orbit_period_s() : 0.0;
   j["final_omega_BN_B_deg_s"] = {w.x(), w.y(), w.z()};
   j["final_rate_deg_s"] = w.norm();
-  j["max_rate_deg_s"] = max_rate * kDeg;
+  j["max_rate_deg_s"] = tot.max_rate * kDeg;
   j["final_q_BN"] = {x.q_BN.w, x.q_BN.x, x.q_BN.y, x.q_BN.z};
-  j["avg_power_mW"] = t_end > 0.0 ? (e_coil + e_driver) / t_end * 1e3 : 0.0;
-  j["avg_coil_power_mW"] = t_end > 0.0 ? e_coil / t_end * 1e3 : 0.0;
-  j["avg_driver_power_mW"] = t_end > 0.0 ? e_driver / t_end * 1e3 : 0.0;
-  j["avg_board_power_mW"] = t_end > 0.0 ? e_board / t_end * 1e3 : 0.0;
-  j["sunlit_fraction"] = t_end > 0.0 ? t_sunlit / t_end : 0.0;
-  j["min_altitude_km"] = min_alt * 1e-3;
-  j["max_altitude_km"] = max_alt * 1e-3;
-  j["final_mode"] = mode;
+  j["avg_power_mW"] = (tot.e_coil + tot.e_driver) * per;
+  j["avg_coil_power_mW"] = tot.e_coil * per;
+  j["avg_driver_power_mW"] = tot.e_driver * per;
+  j["avg_board_power_mW"] = tot.e_board * per;
+  j["sunlit_fraction"] = t_end > 0.0 ? tot.t_sunlit / t_end : 0.0;
+  j["min_altitude_km"] = tot.min_alt * 1e-3;
+  j["max_altitude_km"] = tot.max_alt * 1e-3;
+  // truth: time from which every axis stayed below 0.3 deg/s (seed Table 7.1), null if never
+  if (truth_done) j["detumble_time_s"] = tot.truth_ever_above ? tot.truth_settled_s + dt : 0.0;
+  else j["detumble_time_s"] = nullptr;
+  j["detumble_time_orbits"] = truth_done && envm.orbit_period_s() > 0.0
+                                  ? nlohmann::ordered_json(j["detumble_time_s"].get<double>() / envm.orbit_period_s())
+                                  : nlohmann::ordered_json(nullptr);
+  // firmware: time from which the first board's detumbled flag stayed set, null if not set
+  const bool fw_done = !nodes.empty() && nodes.front()->telemetry().detumbled;
+  j["fw_detumbled_time_s"] = fw_done ? nlohmann::ordered_json(tot.fw_settled_s) : nlohmann::ordered_json(nullptr);
+  j["final_mode"] = nodes.empty() ? "none" : nodes.front()->mode();
   nlohmann::ordered_json run;
   run["scenario"] = sc.name;
   run["file"] = sc.file;
@@ -197,10 +293,14 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   run["boards"] = sc.boards;
   run["control_periods"] = periods;
   nlohmann::ordered_json disp = nlohmann::ordered_json::object();
-  for (const auto& [k, v] : sc.dispersed) disp[k] = v;
+  for (const auto& [key, v] : sc.dispersed) disp[key] = v;
   run["dispersed"] = disp;
   nlohmann::ordered_json fw = nlohmann::ordered_json::object();
-  for (const auto& n : nodes) fw[n->name()] = {{"control_cycles", n->control_cycles()}};
+  for (const auto& n : nodes) {
+    fw[n->name()] = {{"control_cycles", n->control_cycles()},
+                     {"detumbled", n->telemetry().detumbled},
+                     {"mode", n->mode()}};
+  }
   run["firmware"] = fw;
   j["run"] = run;
   if (!opt.out_dir.empty()) write_json(opt.out_dir + "/summary.json", j);

@@ -121,6 +121,7 @@ void read_devices(TomlReader& r, Scenario& s) {
   m.gyro_noise_deg_s = r.number("sensors.gyro_noise_deg_s", m.gyro_noise_deg_s);
   s.actuators.coil_temp_C = r.number("actuators.coil_temp_C", s.actuators.coil_temp_C);
   s.actuators.dipole_scale = r.vec3("actuators.dipole_scale", s.actuators.dipole_scale);
+  s.detumble_enabled = r.boolean("firmware.detumble_enabled", s.detumble_enabled);
   s.adcs1_board_mW = r.number("power.adcs1_board_mW", s.adcs1_board_mW);
   s.adcs2_board_mW = r.number("power.adcs2_board_mW", s.adcs2_board_mW);
 }

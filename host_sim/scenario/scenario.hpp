@@ -64,6 +64,7 @@ struct Scenario {
   SensorErrors sensors;
   ActuatorErrors actuators;
   std::vector<Fault> faults;
+  bool detumble_enabled = true;   //!< firmware detumble mode flag (the apps' default: on)
   double adcs1_board_mW = 57.0;   //!< [mW] ADCS1 electronics, seed 001 Table H.9 "Standby"
   double adcs2_board_mW = 395.0;  //!< [mW] ADCS2 electronics, seed 001 Table H.9 "Standby"
   // outputs

@@ -60,6 +60,7 @@ std::string tmpdir(const std::string& name) {
 Json without_timing(Json s) {
   s.erase("wall_time_s");
   s.erase("speed_factor");
+  s.erase("cpu_time_s");
   return s;
 }
 
@@ -99,8 +100,8 @@ TEST(SimScenario, UncontrolledHoldsSummaryMetrics) {
   EXPECT_EQ(lines, 1 + static_cast<int>(duration / 10.0));
   const double speed = s["speed_factor"].get<double>();
   adcs::test::report("C.speed_factor", speed, "x", ">= 5000x (goal 20000x)", speed >= 5000.0);
-  std::printf("uncontrolled %.0f s: final rate %.4f deg/s, max %.4f deg/s, speed %.0fx\n", duration, rate,
-              s["max_rate_deg_s"].get<double>(), speed);
+  std::printf("uncontrolled %.0f s: final rate %.4f deg/s, max %.4f deg/s, speed %.0fx wall, %.0fx CPU\n",
+              duration, rate, s["max_rate_deg_s"].get<double>(), speed, duration / s["cpu_time_s"].get<double>());
 }
 
 // (b) same seed -> identical log and summary (timing aside); different runs -> different.
