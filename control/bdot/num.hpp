@@ -171,6 +171,7 @@ struct Num<QB> {
     const bool neg = (num < 0) != (den < 0);
     const std::int64_t an = num < 0 ? -num : num;
     const std::int64_t ad = den < 0 ? -den : den;
+    // cppcheck-suppress zerodivcond ; b.raw() == 0 returned above, so ad >= 1
     const std::int64_t q = (an + ad / 2) / ad;
     bool sat = false;
     const std::int32_t r = fixed::saturate_i64(neg ? -q : q, sat);
