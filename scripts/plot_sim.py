@@ -97,7 +97,12 @@ def plot_mode(c, t, xl, out):
 
 def plot_power(c, t, xl, out):
     fig, ax = plt.subplots(figsize=(9, 3.5))
-    ax.plot(t, c["coil_power_mW"], lw=0.8, label="coils + drivers")
+    p = c["coil_power_mW"]
+    ax.plot(t, p, lw=0.5, alpha=0.5, label="coils + drivers")
+    n = max(1, len(p) // 200)
+    if n > 1:
+        ax.plot(t[n - 1:], np.convolve(p, np.ones(n) / n, mode="valid"), lw=1.4, color="tab:blue",
+                label="coils + drivers, running mean")
     ax.plot(t, c["board_power_mW"], lw=0.8, label="board electronics")
     ax.set_xlabel(xl)
     ax.set_ylabel("power [mW]")
