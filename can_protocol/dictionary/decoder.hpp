@@ -123,8 +123,9 @@ inline Value load_value(ValueType t, const std::uint8_t* p) {
     case ValueType::U8:
     case ValueType::U16:
     case ValueType::U32: v.i = static_cast<std::int64_t>(raw); break;
-    case ValueType::I8: v.i = static_cast<std::int8_t>(raw & 0xFFu); break;
-    case ValueType::I16: v.i = static_cast<std::int16_t>(raw & 0xFFFFu); break;
+    // Two's complement sign extension done arithmetically (no signed-char conversions).
+    case ValueType::I8: v.i = static_cast<std::int64_t>(raw & 0xFFu) - ((raw & 0x80u) != 0u ? 0x100 : 0); break;
+    case ValueType::I16: v.i = static_cast<std::int64_t>(raw & 0xFFFFu) - ((raw & 0x8000u) != 0u ? 0x10000 : 0); break;
     case ValueType::I32: v.i = static_cast<std::int32_t>(raw); break;
     case ValueType::F32: std::memcpy(&v.f, &raw, sizeof raw); break;
     case ValueType::Tle: v.bytes = p; break;

@@ -213,6 +213,10 @@ void NodeCore::handle_dump(const csp::Packet& req, csp::Packet& reply) {
   const RowRing& ring = st_.buffers[b];
   const std::size_t first = csp::load_be16(req.data + 1);
   const std::size_t rb = row_bytes(*spec);
+  if (rb == 0u) {  // excluded by buffers_fit() in node_state.hpp
+    put_header(reply, spec->id, Reason::UnknownBuffer, 0);
+    return;
+  }
   const std::size_t per_reply = (csp::kMtu - 7u) / rb;
   reply.data[0] = spec->id;
   reply.data[1] = static_cast<std::uint8_t>(Reason::Ok);

@@ -26,7 +26,7 @@ constexpr std::size_t row_bytes(const dict::BufferSpec& b) {
 
 constexpr bool buffers_fit() {
   for (const dict::BufferSpec& b : dict::kBuffers) {
-    if (b.rows > kMaxBufferRows || row_bytes(b) > kMaxRowBytes) {
+    if (b.rows == 0u || b.rows > kMaxBufferRows || row_bytes(b) == 0u || row_bytes(b) > kMaxRowBytes) {
       return false;
     }
   }
@@ -41,6 +41,9 @@ struct RowRing {
   std::size_t count = 0;
   void clear() { head = count = 0; }
   std::uint8_t* push(std::size_t capacity) {
+    if (capacity == 0u || capacity > kMaxBufferRows) {
+      return rows[0];  // unreachable for dictionary buffers (static_assert above)
+    }
     if (count < capacity) {
       return rows[(head + count++) % capacity];
     }
@@ -49,7 +52,7 @@ struct RowRing {
     return r;
   }
   const std::uint8_t* at(std::size_t i, std::size_t capacity) const {
-    return rows[(head + i) % capacity];
+    return capacity == 0u ? rows[0] : rows[(head + i) % capacity];
   }
 };
 
