@@ -8,3 +8,4 @@ target_compile_definitions(sim_scenario_test PRIVATE
   ADCS_SIM_BIN="$<TARGET_FILE:adcs_sim>" ADCS_MC_BIN="$<TARGET_FILE:adcs_montecarlo>")
 target_include_directories(sim_scenario_test PRIVATE ${PROJECT_SOURCE_DIR})
 adcs_unit_test(sim_env_test SOURCES sim_env_test.cpp LIBS adcs_sim_env)
+adcs_unit_test(sim_config_test SOURCES sim_config_test.cpp LIBS adcs_sim_scenario)

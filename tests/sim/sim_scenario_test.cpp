@@ -119,6 +119,26 @@ TEST(SimScenario, DeterministicForASeed) {
   EXPECT_NE(read_json(a + "/summary.json")["run"]["dispersed"], read_json(c + "/summary.json")["run"]["dispersed"]);
 }
 
+// (b') no dispersions, only the device-noise seed differs: the firmware's magnetometer samples
+// (fw_b_B columns) and hence the run differ; the same seed repeats exactly.
+TEST(SimScenario, SeedChangesTheDeviceNoise) {
+  const std::string a = tmpdir("noise_a"), b = tmpdir("noise_b"), c = tmpdir("noise_c");
+  const std::string args = kDemo + " --duration 60 --set outputs.log_period_s=0.1";
+  ASSERT_EQ(run(sim(args + " --seed 8 --out " + a)).status, 0);
+  ASSERT_EQ(run(sim(args + " --seed 8 --out " + b)).status, 0);
+  ASSERT_EQ(run(sim(args + " --seed 9 --out " + c)).status, 0);
+  const std::string la = slurp(a + "/log.csv"), lc = slurp(c + "/log.csv");
+  EXPECT_EQ(la, slurp(b + "/log.csv"));
+  EXPECT_NE(la, lc);
+  // the truth starts identical: the first data row (t = 0, before any actuation) matches
+  const auto row = [](const std::string& l, int n) {
+    std::size_t p = 0;
+    for (int i = 0; i < n; ++i) p = l.find('\n', p) + 1;
+    return l.substr(p, l.find('\n', p) - p);
+  };
+  EXPECT_EQ(row(la, 1).substr(0, 60), row(lc, 1).substr(0, 60));
+}
+
 // (c) 2 shards into one folder, 2 shards merged from separate folders, unsharded: identical.
 TEST(SimScenario, MonteCarloShardsMergeToTheSameStatistics) {
   const int runs = adcs::test::scaled(6, 20);
