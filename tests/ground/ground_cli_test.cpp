@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -45,17 +47,30 @@ Out run(const std::string& args) {
   return r;
 }
 
-// A port per test (ctest may run the tests of this binary in parallel), below 32768.
-int port_for_test() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::size_t h = std::hash<std::string>{}(std::string(info->test_suite_name()) + info->name());
-  return 20000 + static_cast<int>(h % 700u) * 16;
+// A bus of its own per test: ctest runs the tests of this binary in parallel. Bases
+// 29200 + 16k (below 32768, clear of tests/flood's 21000..28999 and the backend tests'
+// 20000..21023), claimed with an flock held until TearDown (first free one wins).
+int claim_port(int& lock_fd) {
+  for (int k = 0; k < 200; ++k) {
+    const int port = 29200 + 16 * k;
+    const std::string path = "/tmp/adcs-ground-test-" + std::to_string(port) + ".lock";
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      lock_fd = fd;
+      return port;
+    }
+    if (fd >= 0) {
+      ::close(fd);
+    }
+  }
+  return -1;
 }
 
 class GroundCli : public ::testing::TestWithParam<int> {
  protected:
   void SetUp() override {
-    port_ = port_for_test();
+    port_ = claim_port(lock_fd_);
+    ASSERT_GT(port_, 0) << "no free test bus";
     bus_ = "--bus udp:" + std::to_string(port_) + " --csp-version " + std::to_string(GetParam());
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
@@ -87,6 +102,10 @@ class GroundCli : public ::testing::TestWithParam<int> {
   }
 
   void TearDown() override {
+    release();
+  }
+
+  void release() {
     if (pid_ > 0) {
       int st = 0;
       if (::waitpid(pid_, &st, WNOHANG) == 0) {
@@ -95,6 +114,10 @@ class GroundCli : public ::testing::TestWithParam<int> {
       }
       EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << "node exit status " << st;
     }
+    if (lock_fd_ >= 0) {
+      ::close(lock_fd_);  // releases the flock
+      lock_fd_ = -1;
+    }
   }
 
   Out ground(const std::string& args) { return run(bus_ + " --json " + args); }
@@ -102,6 +125,7 @@ class GroundCli : public ::testing::TestWithParam<int> {
   int port_ = 0;
   std::string bus_;
   pid_t pid_ = -1;
+  int lock_fd_ = -1;
 };
 
 TEST_P(GroundCli, PingPrintsRtt) {
