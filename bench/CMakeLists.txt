@@ -1,6 +1,7 @@
 # Host benchmarks (Google Benchmark). Target instruction counts: bench/target (board builds).
 find_package(benchmark REQUIRED)
-add_executable(adcs_bench_host host/bench_core_math.cpp host/bench_models.cpp host/bench_csp.cpp)
+add_executable(adcs_bench_host host/bench_core_math.cpp host/bench_models.cpp host/bench_csp.cpp
+               host/bench_attitude.cpp)
 adcs_host_flags(adcs_bench_host)
-target_link_libraries(adcs_bench_host PRIVATE adcs_common adcs_est_sgp4 adcs_est_igrf adcs_est_sun
+target_link_libraries(adcs_bench_host PRIVATE adcs_common adcs_est_sgp4 adcs_est_igrf adcs_est_sun adcs_est_attitude
                       adcs_can_protocol benchmark::benchmark)

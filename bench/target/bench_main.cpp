@@ -15,6 +15,7 @@ extern "C" int board_entry() {
 #if defined(ADCS_BOARD_ADCS2)
   adcs::bench::run_quaternion_kernels(bench);
   adcs::bench::run_model_kernels(bench, console);
+  adcs::bench::run_attitude_kernels(bench, console);
 #endif
   console.print("BENCH_DONE\n");
   return 0;

@@ -9,6 +9,8 @@ void run_bdot_kernels(TargetBench& b);
 void run_quaternion_kernels(TargetBench& b);  //!< ADCS2
 /// SGP4, IGRF (deg 10 float, deg 13), Sun, eclipse (ADCS2; ADCS1 is float-free and has no models).
 void run_model_kernels(TargetBench& b, hal::Console& out);
+/// UKF step (6 and 12 error states), Wahba SVD, TRIAD (ADCS2, float).
+void run_attitude_kernels(TargetBench& b, hal::Console& out);
 /// CFP v1 / CFP2 fragment + reassemble of a 256-byte packet (both boards, integer only).
 void run_csp_kernels(TargetBench& b);
 }  // namespace adcs::bench

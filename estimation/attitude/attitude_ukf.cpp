@@ -1,8 +1,9 @@
 // Quaternion UKF, seed 001 Table 6.1 (see attitude_ukf.hpp for the design notes).
 #include "estimation/attitude/attitude_ukf.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
+
+#include "estimation/attitude/small_cholesky.hpp"
 
 namespace adcs::est {
 namespace {
@@ -35,8 +36,8 @@ template <class T, bool kBias>
 Status AttitudeUkf<T, kBias>::configure(const UkfConfig<T>& cfg) {
   configured_ = false;
   init_ = false;
-  const Eigen::LLT<math::Mat3<T>> li(cfg.inertia_C);
-  if (!cfg.inertia_C.allFinite() || li.info() != Eigen::Success ||
+  math::Mat3<T> li;
+  if (!cfg.inertia_C.allFinite() || !cholesky_lower<T, 3>(cfg.inertia_C, li) ||
       !((cfg.inertia_C - cfg.inertia_C.transpose()).norm() <= T(1e-6) * cfg.inertia_C.norm())) {
     return Status::InvalidArgument;
   }
@@ -111,21 +112,31 @@ Status AttitudeUkf<T, kBias>::init_from_wahba(const WahbaSolution<T>& w, const V
 }
 
 template <class T, bool kBias>
+Status AttitudeUkf<T, kBias>::set_covariance(const MatL& P) {
+  if (!P.allFinite() || !((P - P.transpose()).cwiseAbs().maxCoeff() <= T(0))) {
+    return Status::InvalidArgument;
+  }
+  P_ = P;
+  return Status::Ok;
+}
+
+template <class T, bool kBias>
 void AttitudeUkf<T, kBias>::fault(std::uint16_t bit) { out_.value.faults |= bit; }
 
 template <class T, bool kBias>
 Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, T dt) {
   // Step 1.1: error sigma points from the lower Cholesky factor of (L+λ)P = γ² P.
-  Eigen::LLT<MatL> llt(P_);
+  const bool q_first = cfg_.process_noise_before_sigma;
+  MatL Lo;
   Status st = Status::Ok;
-  if (llt.info() != Eigen::Success || !P_.allFinite()) {
+  if (!P_.allFinite() || !cholesky_lower<T, L>(q_first ? MatL(P_ + Q_) : P_, Lo)) {
     fault(kUkfFaultCholP);
     ++out_.value.p_reset_count;
     P_ = P0_;  // documented recovery: keep the state, restart the covariance
-    llt.compute(P_);
+    (void)cholesky_lower<T, L>(q_first ? MatL(P_ + Q_) : P_, Lo);  // P0 (+Q) SPD by configure()
     st = Status::Numerical;
   }
-  const MatL Sq = gamma_ * MatL(llt.matrixL());
+  const MatL Sq = gamma_ * Lo;
   // Steps 1.2–1.4: full sigma points, propagated.
   for (int j = 0; j < S; ++j) {
     VecL d = VecL::Zero();
@@ -163,7 +174,8 @@ Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, T dt) {
   dX_.colwise() -= dx_mean_;
   math::Mat<T, L, S> Wd = wi_ * dX_;
   Wd.col(0) = wc0_ * dX_.col(0);
-  P_ = Wd * dX_.transpose() + Q_;
+  P_ = Wd.lazyProduct(dX_.transpose());
+  if (!q_first) P_ += Q_;  // Eq. 5.23 / step 1.8
   return st;
 }
 
@@ -221,16 +233,16 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in) {
   // Step 2.8: Eq. 5.31, 5.32.
   math::Mat<T, M, S> Wz = wi_ * Z;
   Wz.col(0) = wc0_ * Z.col(0);
-  MatM Pzz = Wz * Z.transpose();
+  MatM Pzz = Wz.lazyProduct(Z.transpose());
   Pzz.diagonal() += R_;
-  const math::Mat<T, L, M> Pxz = dX_ * Wz.transpose();
-  const Eigen::LLT<MatM> llt(Pzz);
-  if (llt.info() != Eigen::Success || !Pzz.allFinite()) {
+  const math::Mat<T, L, M> Pxz = dX_.lazyProduct(Wz.transpose());
+  MatM Lz;
+  if (!Pzz.allFinite() || !cholesky_lower<T, M>(Pzz, Lz)) {
     fault(kUkfFaultCholPzz);
     return;
   }
   // Steps 2.9–2.13.
-  math::Mat<T, L, M> K = llt.solve(Pxz.transpose()).transpose();  // Eq. 5.30
+  math::Mat<T, L, M> K = cholesky_solve<T, M, L>(Lz, math::Mat<T, M, L>(Pxz.transpose())).transpose();  // Eq. 5.30
   const VecM r = z - zbar;
   VecM rr = r;
   if (!use_sun) rr.template segment<3>(0).setZero();
@@ -243,7 +255,7 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in) {
       gated_gain = true;
     }
   }
-  const VecL dx = dx_mean_ + K * rr;  // Eq. 6.5 (plus the a-priori error mean)
+  const VecL dx = dx_mean_ + K.lazyProduct(rr);  // Eq. 6.5 (plus the a-priori error mean)
   q_ = math::normalized(math::compose(expand<T>(dx.template head<3>()), q_));  // Eq. 6.6, step 2.11
   w_ += dx.template segment<3>(3);
   if constexpr (kBias) {
@@ -252,10 +264,12 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in) {
   }
   dx_mean_.setZero();
   if (gated_gain) {
-    const MatL KPxz = K * Pxz.transpose();
-    P_ = P_ - KPxz - KPxz.transpose() + K * Pzz * K.transpose();
+    const MatL KPxz = K.lazyProduct(Pxz.transpose());
+    const math::Mat<T, L, M> KPzz = K.lazyProduct(Pzz);
+    P_ = P_ - KPxz - KPxz.transpose() + KPzz.lazyProduct(K.transpose());
   } else {
-    P_ -= K * Pzz * K.transpose();  // Eq. 5.33
+    const math::Mat<T, L, M> KPzz = K.lazyProduct(Pzz);
+    P_ -= KPzz.lazyProduct(K.transpose());  // Eq. 5.33
   }
   P_ = T(0.5) * (P_ + P_.transpose());
   o.residual = rr;

@@ -62,6 +62,10 @@ struct UkfConfig {
   T r_diag[9] = {T(3.4e-3), T(3.4e-3), T(3.4e-3), T(2.7e-3), T(2.7e-3), T(2.7e-3),
                  T(1.2e-5), T(1.2e-5), T(1.2e-5)};
   bool mag_bias_needs_sun = true;   //!< §6.3.3: update b_mag only with sun + mag
+  //! true: sigma points drawn from P + Q (Kraft 2003), so Pzz/Pxz contain the process noise.
+  //! false: the seed's literal order (Q added after step 1.8; the reused sigma points then
+  //! miss Q and the update is overconfident: see docs/ATTITUDE.md).
+  bool process_noise_before_sigma = true;
 };
 
 /// One filter step's inputs (B = SBRF components, N = inertial TEME of date).
@@ -132,6 +136,9 @@ class AttitudeUkf {
   const Stamped<Estimate>& output() const { return out_; }
   UkfBiasMemory<T> bias_memory() const;
   const MatL& covariance() const { return P_; }
+  /// Replaces P (ground command / test hook). Must be finite and symmetric; it is checked for
+  /// positive definiteness at the next step (Cholesky), which resets it to P0 if not.
+  Status set_covariance(const MatL& P);
   bool initialised() const { return init_; }
   void stop() { init_ = false; out_.valid = false; }
 
