@@ -5,3 +5,6 @@ add_executable(adcs_bench_host host/bench_core_math.cpp host/bench_models.cpp ho
 adcs_host_flags(adcs_bench_host)
 target_link_libraries(adcs_bench_host PRIVATE adcs_common adcs_est_sgp4 adcs_est_igrf adcs_est_sun adcs_est_attitude
                       adcs_can_protocol benchmark::benchmark)
+# Sun-vector algorithms and rate EKF (issue G).
+target_sources(adcs_bench_host PRIVATE host/bench_sun_rate.cpp)
+target_link_libraries(adcs_bench_host PRIVATE adcs_est_sunsensor adcs_est_rate_ekf)

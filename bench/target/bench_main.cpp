@@ -16,6 +16,7 @@ extern "C" int board_entry() {
   adcs::bench::run_quaternion_kernels(bench);
   adcs::bench::run_model_kernels(bench, console);
   adcs::bench::run_attitude_kernels(bench, console);
+  adcs::bench::run_sun_rate_kernels(bench);
 #endif
   console.print("BENCH_DONE\n");
   return 0;

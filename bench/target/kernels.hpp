@@ -11,6 +11,8 @@ void run_quaternion_kernels(TargetBench& b);  //!< ADCS2
 void run_model_kernels(TargetBench& b, hal::Console& out);
 /// UKF step (6 and 12 error states), Wahba SVD, TRIAD (ADCS2, float).
 void run_attitude_kernels(TargetBench& b, hal::Console& out);
+/// Sun-vector algorithms (six-face, tilted Grubin, panel, albedo) and rate-EKF steps (ADCS2).
+void run_sun_rate_kernels(TargetBench& b);
 /// CFP v1 / CFP2 fragment + reassemble of a 256-byte packet (both boards, integer only).
 void run_csp_kernels(TargetBench& b);
 }  // namespace adcs::bench
