@@ -97,8 +97,6 @@ RunResult run(const Field& field, const RunOpts& o, std::vector<double>* err_t =
   est::rate::RateEkf seed_ekf(cfg);
   est::rate::TrackingConfig tcfg;
   tcfg.J_kgm2 = kJ.cast<float>();
-  if (const char* qv = std::getenv("RATE_Q")) tcfg.q_psd = static_cast<float>(std::atof(qv));  // tuning aid
-  if (const char* qv = std::getenv("RATE_QB")) tcfg.qb_psd = static_cast<float>(std::atof(qv));  // tuning aid
   est::rate::RateTrackingEkf trk(tcfg);
   auto do_step = [&](const Vec3f& m, bool valid, TimeUs t, const Vec3f& d) {
     return o.seed_filter ? seed_ekf.step(m, valid, t, d) : trk.step(m, valid, t, d);
