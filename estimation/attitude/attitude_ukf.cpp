@@ -271,7 +271,8 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in) {
     const math::Mat<T, L, M> KPzz = K.lazyProduct(Pzz);
     P_ -= KPzz.lazyProduct(K.transpose());  // Eq. 5.33
   }
-  P_ = T(0.5) * (P_ + P_.transpose());
+  const MatL Pt = P_.transpose();  // no aliasing: P_ = ½(P_ + P_ᵀ) in place is wrong
+  P_ = T(0.5) * (P_ + Pt);
   o.residual = rr;
   o.innovation_var = Pzz.diagonal();
 }
