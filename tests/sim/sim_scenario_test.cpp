@@ -99,7 +99,12 @@ TEST(SimScenario, UncontrolledHoldsSummaryMetrics) {
   for (std::string l; std::getline(log, l);) ++lines;
   EXPECT_EQ(lines, 1 + static_cast<int>(duration / 10.0));
   const double speed = s["speed_factor"].get<double>();
+  // a benchmark number, not an assertion; only an optimised build gives the figure
+#ifdef NDEBUG
   adcs::test::report("C.speed_factor", speed, "x", ">= 5000x (goal 20000x)", speed >= 5000.0);
+#else
+  std::printf("speed %.0fx in a debug build (the VERIFY row comes from host-release)\n", speed);
+#endif
   std::printf("uncontrolled %.0f s: final rate %.4f deg/s, max %.4f deg/s, speed %.0fx wall, %.0fx CPU\n",
               duration, rate, s["max_rate_deg_s"].get<double>(), speed, duration / s["cpu_time_s"].get<double>());
 }
