@@ -3,7 +3,10 @@
 # host_sim/scenarios/demo.toml (physics + the ADCS1 firmware node in lockstep) into
 # out/demo/sim with log.csv, summary.json, plots and report.md.
 adcs_demo() {
-  adcs_build adcs1 adcs2 host-release
+  adcs_build adcs1 adcs2
+  # shellcheck source=scripts/cmd_sim.sh
+  source "$ROOT/scripts/cmd_sim.sh"
+  adcs_build_sim_target adcs_sim
   local out="$ROOT/out/demo"
   mkdir -p "$out"
   local board rc=0

@@ -4,7 +4,9 @@
 # statistics (stats.json, stats.csv) and histograms. docs/SCENARIOS.md "Monte Carlo".
 adcs_montecarlo() {
   local bin="$ROOT/build/host-release/host_sim/app/adcs_montecarlo"
-  adcs_build host-release >&2
+  # shellcheck source=scripts/cmd_sim.sh
+  source "$ROOT/scripts/cmd_sim.sh"
+  adcs_build_sim_target adcs_montecarlo
   [ -x "$bin" ] || die "no $bin after the build" "run ./adcs build host-release and look for errors"
   "$bin" "$@"
 }
