@@ -127,7 +127,7 @@ int verb_send(Session& s, const std::string& node, const std::vector<std::string
   for (std::size_t a = 0; a < c.n_args; ++a) {
     const dict::ArgSpec& as = dict::kArgs[c.first_arg + a];
     const dict::Value v = parse_value(words[a + 1], as.range, std::string(c.name) + ": argument '" + as.name + "'", as.unit);
-    std::uint8_t buf[4];
+    std::uint8_t buf[2 * dict::kTleLineLen];  // the largest wire value (a TLE)
     const std::size_t k = dict::store_value(as.range.type, v, buf);
     req.insert(req.end(), buf, buf + k);
     args[as.name] = value_number(as.range.type, v);
@@ -189,7 +189,7 @@ int verb_set(Session& s, const std::string& node, const std::string& param, cons
   }
   const dict::Value v = parse_value(value, p.range, std::string("set ") + p.name, p.unit);
   std::vector<std::uint8_t> req{dict::kParamSet, p.id};
-  std::uint8_t buf[4];
+  std::uint8_t buf[2 * dict::kTleLineLen];  // the largest wire value (a TLE)
   const std::size_t k = dict::store_value(p.range.type, v, buf);
   req.insert(req.end(), buf, buf + k);
   return param_op(s, n, idx, req, "set");
