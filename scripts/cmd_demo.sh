@@ -18,6 +18,8 @@ adcs_demo() {
   done
   step "simulator: host_sim/scenarios/demo.toml (physics + firmware in lockstep)"
   build/host-release/host_sim/app/adcs_sim host_sim/scenarios/demo.toml --out "$out/sim" "$@" || rc=1
+  step "ground session over the loopback bus (node + ground tool, scripts/demo_ground.sh)"
+  demo_ground_session || rc=1
   echo
   echo "demo output: $out"
   if [ -f "$out/sim/report.md" ]; then
@@ -26,13 +28,5 @@ adcs_demo() {
   return $rc
 }
 
-# Issue E: after the demo, a short ground session over the loopback bus (scripts/demo_ground.sh).
 # shellcheck source=scripts/demo_ground.sh
 source "$ROOT/scripts/demo_ground.sh"
-eval "adcs_demo_before_ground() $(declare -f adcs_demo | tail -n +2)"
-adcs_demo() {
-  local rc=0
-  adcs_demo_before_ground "$@" || rc=$?
-  demo_ground_session || rc=1
-  return $rc
-}
