@@ -1,6 +1,7 @@
 #include "estimation/sunsensor/six_face_sun.hpp"
 
 #include <cmath>
+#include <cstddef>
 
 namespace adcs::est::sun {
 namespace {
@@ -52,8 +53,8 @@ SunVectorMeas sun_max_current(const SixFaceConfig& cfg, const float (&c)[kFaces]
   math::Vec3f v = math::Vec3f::Zero();
   int n_lit = 0;
   for (int a = 0; a < 3; ++a) {
-    const float p = lit_or_zero(cfg, c[2 * a]);
-    const float m = lit_or_zero(cfg, c[2 * a + 1]);
+    const float p = lit_or_zero(cfg, c[2 * static_cast<std::ptrdiff_t>(a)]);
+    const float m = lit_or_zero(cfg, c[2 * static_cast<std::ptrdiff_t>(a) + 1]);
     v[a] = p > m ? p : -m;  // seed 000 §3.8 maximum-current rule
     n_lit += v[a] != 0.0f ? 1 : 0;
   }
@@ -64,7 +65,7 @@ SunVectorMeas sun_standard(const SixFaceConfig& cfg, const float (&c)[kFaces]) {
   math::Vec3f v;
   int n_lit = 0;
   for (int a = 0; a < 3; ++a) {
-    v[a] = lit_or_zero(cfg, c[2 * a]) - lit_or_zero(cfg, c[2 * a + 1]);  // seed 000 §3.8
+    v[a] = lit_or_zero(cfg, c[2 * static_cast<std::ptrdiff_t>(a)]) - lit_or_zero(cfg, c[2 * static_cast<std::ptrdiff_t>(a) + 1]);  // seed 000 §3.8
     n_lit += v[a] != 0.0f ? 1 : 0;
   }
   return finish(cfg, c, v, n_lit, n_lit == 3);

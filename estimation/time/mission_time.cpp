@@ -52,7 +52,7 @@ Result<MissionTime> mission_time_from_utc(const CalendarDate& utc, const LeapSec
   const double whole = std::floor(utc.second);
   const std::int64_t total_us_in_sec = static_cast<std::int64_t>(std::llround((utc.second - whole) * 1e6));
   const std::int64_t days = days_from_civil(utc.year, utc.month, utc.day) - epoch_days();
-  const std::int64_t s = days * kSecPerDay + utc.hour * 3600 + utc.minute * 60 +
+  const std::int64_t s = days * kSecPerDay + std::int64_t{utc.hour} * 3600 + std::int64_t{utc.minute} * 60 +
                          static_cast<std::int64_t>(whole) - kHalfDay + (dat.value() - kEpochTaiMinusUtcS);
   return add_us(MissionTime{s, 0}, total_us_in_sec);
 }
@@ -64,6 +64,7 @@ Result<CalendarDate> utc_from_mission_time(const MissionTime& t, const LeapSecon
   for (std::size_t i = table.count; i > 0; --i) {
     const LeapSecondEntry& e = table.entries[i - 1];
     const std::int64_t start = entry_start_s(e);
+    // NOLINTNEXTLINE(bugprone-signed-char-misuse): the table stores TAI-UTC as a signed int8 on purpose
     const int dat = e.tai_minus_utc_s;
     CalendarDate c;
     if (t.s >= start) {
