@@ -39,7 +39,8 @@ WahbaSolution<T> wahba_svd(const VectorObservation<T>* obs, int count, T trust_t
   const Eigen::JacobiSVD<math::Mat3<T>> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);  // Eq. 6.8
   const math::Mat3<T>& U = svd.matrixU();
   const math::Mat3<T>& V = svd.matrixV();
-  const math::Vec3<T>& sig = svd.singularValues();
+  // A copy on purpose: with a reference gcc 12 -O3 reports -Wmaybe-uninitialized inside Eigen.
+  const math::Vec3<T> sig = svd.singularValues();  // NOLINT(performance-unnecessary-copy-initialization)
   const T d = U.determinant() * V.determinant();  // ±1
   const T s1 = sig(0), s2 = sig(1), s3 = d * sig(2);
   const math::Vec3<T> den(s2 + s3, s3 + s1, s1 + s2);
