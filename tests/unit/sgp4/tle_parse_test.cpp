@@ -3,6 +3,7 @@
 // VERIFIED-RECIPES.md); checksums 9 and 3 verified by hand (mod-10, '-' counts 1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -20,8 +21,9 @@ struct Line {
 };
 
 Line make(const char* s) {
-  Line l{};
-  std::strncpy(l.c, s, sizeof(l.c) - 1);
+  Line l{};  // zero-filled, so the copy below stays NUL-terminated
+  const std::size_t n = std::min(std::strlen(s), sizeof(l.c) - 1);
+  std::memcpy(l.c, s, n);
   return l;
 }
 
