@@ -2,6 +2,9 @@
 # cross-process ground/node tests on the udp loopback bus (CSP v1 and v2).
 find_package(nlohmann_json 3 REQUIRED)
 adcs_unit_test(dictionary_test SOURCES dictionary_test.cpp LIBS adcs_common nlohmann_json::nlohmann_json)
+# gcc 12 at -O3 reports a false -Warray-bounds inside std::vector<uint8_t>::insert (libstdc++
+# memmove of a range it just grew); host-only test code, so that one warning stays a warning here.
+target_compile_options(dictionary_test PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-error=array-bounds>)
 
 adcs_unit_test(ground_cli_test SOURCES ground_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(ground_cli_test PRIVATE
