@@ -124,7 +124,8 @@ template <class T, bool kBias>
 void AttitudeUkf<T, kBias>::fault(std::uint16_t bit) { out_.value.faults |= bit; }
 
 template <class T, bool kBias>
-Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, T dt) {
+Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, const Vec3<T>& field_N_T,
+                                      const Vec3<T>* gyro_C, T dt) {
   // Step 1.1: error sigma points from the lower Cholesky factor of (L+λ)P = γ² P.
   const bool q_first = cfg_.process_noise_before_sigma;
   MatL Lo;
@@ -137,6 +138,8 @@ Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, T dt) {
     st = Status::Numerical;
   }
   const MatL Sq = gamma_ * Lo;
+  const Vec3<T> magnet_C = to_crf(cfg_, cfg_.magnet_B);
+  const bool magnet = magnet_C.squaredNorm() > T(0) && field_N_T.squaredNorm() > T(0);
   // Steps 1.2–1.4: full sigma points, propagated.
   for (int j = 0; j < S; ++j) {
     VecL d = VecL::Zero();
@@ -146,7 +149,17 @@ Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, T dt) {
     AttitudeRate<T> x;
     x.q = math::compose(expand<T>(d.template head<3>()), q_);
     x.omega = w_ + d.template segment<3>(3);
-    x = rk4_propagate(model_, x, torque_C, dt, cfg_.rk4_substeps);
+    if (gyro_C != nullptr) {
+      // Gyro propagation: ω_i = ω̄ − b_gyro,i held over dt (exact rotation).
+      Vec3<T> bg = Vec3<T>::Zero();
+      if constexpr (kBias) bg = bg_ + d.template segment<3>(9);
+      x.omega = *gyro_C - bg;
+      x.q = math::propagate(x.q, x.omega, dt);
+    } else {
+      // Permanent-magnet torque m × B_C at the sigma point's attitude (held over dt).
+      const Vec3<T> tq = magnet ? Vec3<T>(torque_C + magnet_C.cross(math::rotate(x.q, field_N_T))) : torque_C;
+      x = rk4_propagate(model_, x, tq, dt, cfg_.rk4_substeps);
+    }
     sig_[j].q = x.q;
     sig_[j].w = x.omega;
   }
@@ -180,7 +193,7 @@ Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, T dt) {
 }
 
 template <class T, bool kBias>
-void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in) {
+void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in, bool gyro_is_measurement) {
   Estimate& o = out_.value;
   o.residual.setZero();
   o.innovation_var.setZero();
@@ -194,7 +207,7 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in) {
   }
   const bool use_sun = in.sun_new && !in.eclipse && sun_ok;
   const bool use_mag = in.mag_new && mag_ok;
-  const bool use_gyr = in.gyro_new && gyr_ok;
+  const bool use_gyr = in.gyro_new && gyr_ok && gyro_is_measurement;
   if (!use_sun && !use_mag && !use_gyr) return;
   o.blocks = std::uint8_t((use_sun ? kBlockSun : 0) | (use_mag ? kBlockMag : 0) | (use_gyr ? kBlockGyro : 0));
 
@@ -299,8 +312,12 @@ Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
   }
   const Quat<T> q_prev = q_;
   const Vec3<T> w_prev = w_, bm_prev = bm_, bg_prev = bg_;
-  (void)predict(torque, dt);
-  update(in);
+  const bool field_ok = usable_dir(in.mag_N_nT);
+  const Vec3<T> field_N_T = field_ok ? Vec3<T>(in.mag_N_nT * T(1e-9)) : Vec3<T>(Vec3<T>::Zero());
+  const bool gyro_prop = cfg_.gyro_propagation && in.gyro_new && finite(in.omega_meas_B);
+  const Vec3<T> gyro_C = gyro_prop ? to_crf(cfg_, in.omega_meas_B) : Vec3<T>(Vec3<T>::Zero());
+  (void)predict(torque, field_N_T, gyro_prop ? &gyro_C : nullptr, dt);
+  update(in, !gyro_prop);
   const bool ok_state = std::isfinite(q_.norm()) && finite(w_) && finite(bm_) && finite(bg_) &&
                         P_.allFinite() && std::isfinite(w_.norm());
   if (!ok_state) {

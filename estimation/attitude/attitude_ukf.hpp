@@ -62,6 +62,20 @@ struct UkfConfig {
   T r_diag[9] = {T(3.4e-3), T(3.4e-3), T(3.4e-3), T(2.7e-3), T(2.7e-3), T(2.7e-3),
                  T(1.2e-5), T(1.2e-5), T(1.2e-5)};
   bool mag_bias_needs_sun = true;   //!< §6.3.3: update b_mag only with sun + mag
+  //! [A m^2] permanent-magnet dipole in B (seed 001 §6.3.4: 0.003 A m² along z). Non-zero:
+  //! the filter adds its torque m × A(q_i) B_N per sigma point from the modelled field
+  //! (mag_N_nT of the step), instead of the caller computing it from the biased measurement
+  //! (a 5 µT bias makes a constant 1.5e-8 N m torque error that the gyro update turns into a
+  //! 0.04 °/s rate lag and ~7° of eclipse drift, see docs/ATTITUDE.md).
+  math::Vec3<T> magnet_B = math::Vec3<T>::Zero();
+  //! Gyro propagation (ADCS2 tuning, docs/ATTITUDE.md): each sigma point's attitude is
+  //! propagated with the measured rate averaged over the step minus its gyro-bias sample,
+  //! ω_i = ω̄_gyro − b_gyro,i (exact constant-rate rotation, common/math propagate), and the
+  //! gyro block is not used as a measurement (it was the input). The rate state becomes the
+  //! bias-corrected gyro; Q_δq then stands for the gyro noise (σ²Δt²/(4n), half-angle) and
+  //! the dynamics model (inertia, torque) is not used, so inertia errors and unmodelled torques
+  //! do not enter. Steps without a usable gyro sample fall back to the dynamics model.
+  bool gyro_propagation = false;
   //! true: sigma points drawn from P + Q (Kraft 2003), so Pzz/Pxz contain the process noise.
   //! false: the seed's literal order (Q added after step 1.8; the reused sigma points then
   //! miss Q and the update is overconfident: see docs/ATTITUDE.md).
@@ -147,8 +161,9 @@ class AttitudeUkf {
     math::Quat<T> q;
     math::Vec3<T> w;
   };
-  Status predict(const math::Vec3<T>& torque_C, T dt);
-  void update(const UkfInput<T>& in);
+  Status predict(const math::Vec3<T>& torque_C, const math::Vec3<T>& field_N_T,
+                 const math::Vec3<T>* gyro_C, T dt);
+  void update(const UkfInput<T>& in, bool gyro_is_measurement);
   void publish(TimeUs t_us);
   void fault(std::uint16_t bit);
 

@@ -36,6 +36,9 @@ struct ScenarioOptions {
   double disturbance_Nm = 2e-8;  // per-axis white torque (unmodelled)
   unsigned seed = 1;
   Mat3d J_B = Vec3d(0.0017, 0.0022, 0.0022).asDiagonal();
+  // Sensor displacement (seed Table 6.2 "1° displacement"): fixed rotation of the sensor frame
+  // relative to B, applied to the true body vector before the noise (identity = none).
+  Quatd sun_displacement, mag_displacement;
 };
 
 class Scenario {
@@ -58,8 +61,9 @@ class Scenario {
     m.eclipse = r.dot(sun_N_) < 0.0 && (r - r.dot(sun_N_) * sun_N_).norm() < kRe;
     m.mag_N_nT = b_N_nT(r);
     const Vec3d b_B = rotate(s_.q_BN, m.mag_N_nT);
-    m.sun_B_meas = tangential_noise(rotate(s_.q_BN, sun_N_), o_.sun_sigma);
-    m.mag_B_meas_nT = tangential_noise(b_B.normalized(), o_.mag_sigma) * b_B.norm() + o_.mag_bias_nT;
+    m.sun_B_meas = tangential_noise(rotate(o_.sun_displacement, rotate(s_.q_BN, sun_N_)), o_.sun_sigma);
+    m.mag_B_meas_nT =
+        tangential_noise(rotate(o_.mag_displacement, b_B).normalized(), o_.mag_sigma) * b_B.norm() + o_.mag_bias_nT;
     m.gyro_meas = s_.omega_BN_B + o_.gyro_bias + o_.gyro_sigma * gauss3();
     const Vec3d magnet_B(0, 0, 0.003);  // [A m²]
     m.torque_known_B = magnet_B.cross(m.mag_B_meas_nT * 1e-9);
