@@ -2,8 +2,8 @@
 # images (adcs1.elf / adcs2.elf) with the mechanical flight-rule checks.
 adcs_flight_library(adcs_fw_common
   common/scheduler.hpp common/board_app.cpp common/selftest.cpp common/selftest_core.cpp
-  common/qemu_boot.cpp)
-target_link_libraries(adcs_fw_common PUBLIC adcs_common adcs_hal)
+  common/qemu_boot.cpp common/mode_core.cpp)
+target_link_libraries(adcs_fw_common PUBLIC adcs_common adcs_hal adcs_modes adcs_drivers)
 
 adcs_flight_library(adcs_fw_selftest_float common/selftest_float.cpp)
 target_link_libraries(adcs_fw_selftest_float PUBLIC adcs_fw_common)

@@ -332,6 +332,17 @@ CommandResult ModeMachine::request_diagnostics(std::uint64_t t_ms) {
   return {true, Reject::None};
 }
 
+bool ModeMachine::detumble_due(std::uint64_t t_ms) const {
+  return p_.detumble_started != 0 ||
+         static_cast<std::uint64_t>(elapsed_at_boot_s_) + uptime_s(t_ms) >= cfg_.start_delay_s;
+}
+
+bool ModeMachine::retry_diagnostics(std::uint64_t t_ms) {
+  if (mode_ != Mode::Idle || !prohibited_ || storm_hold_) return false;
+  enter(t_ms, Mode::Diagnostics, Cause::DiagnosticsRetry);
+  return true;
+}
+
 CommandResult ModeMachine::request_clear_prohibition(std::uint64_t t_ms) {
   Reject r = Reject::None;
   if (mode_ == Mode::Off) r = Reject::WrongState;

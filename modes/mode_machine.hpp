@@ -118,6 +118,9 @@ class ModeMachine {
   CommandResult request(std::uint64_t t_ms, Mode target);
   /// Re-run DIAGNOSTICS (from any powered state except DIAGNOSTICS).
   CommandResult request_diagnostics(std::uint64_t t_ms);
+  /// Autonomous re-run of DIAGNOSTICS (firmware policy, firmware/common/mode_core.hpp): only
+  /// from IDLE while the actuators are prohibited; false (nothing happens) otherwise.
+  bool retry_diagnostics(std::uint64_t t_ms);
   /// Ground override of the diagnostics actuator guard (like Table H.1 ADCS2_EN_DRIVER).
   CommandResult request_clear_prohibition(std::uint64_t t_ms);
 
@@ -130,6 +133,9 @@ class ModeMachine {
   bool low_power() const { return low_power_; }
   bool storm_hold() const { return storm_hold_; }
   bool detumble_started() const { return p_.detumble_started != 0; }
+  /// Detumbling is due (started before, or the §6.8 timer expired) but cannot run (prohibited
+  /// or reset-storm hold): the state in which the firmware may retry DIAGNOSTICS.
+  bool detumble_due(std::uint64_t t_ms) const;
   const ModeConfig& config() const { return cfg_; }
 
   const ModePersist& persist() const { return p_; }

@@ -80,6 +80,7 @@ enum class Cause : std::uint8_t {
   LowPower,              //!< IDLE without commands for idle_low_power_s
   Wake,                  //!< command received in low-power IDLE
   ProhibitionCleared,    //!< ground cleared the actuator prohibition
+  DiagnosticsRetry,      //!< IDLE with actuators prohibited and detumbling due: re-check
 };
 
 /// Why a telecommand was refused.
@@ -130,6 +131,7 @@ constexpr const char* to_string(Cause c) {
     case Cause::LowPower: return "idle low-power timeout";
     case Cause::Wake: return "wake on command";
     case Cause::ProhibitionCleared: return "actuator prohibition cleared";
+    case Cause::DiagnosticsRetry: return "diagnostics retried (detumbling due, actuators prohibited)";
   }
   return "?";
 }

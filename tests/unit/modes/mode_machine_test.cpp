@@ -515,7 +515,7 @@ TEST(EventQueue, BoundedDropsOldest) {
 }
 
 TEST(ModeMachine, CausesHaveText) {
-  for (int c = 0; c <= static_cast<int>(Cause::ProhibitionCleared); ++c) {
+  for (int c = 0; c <= static_cast<int>(Cause::DiagnosticsRetry); ++c) {
     EXPECT_STRNE(to_string(static_cast<Cause>(c)), "?");
   }
   for (int r = 0; r <= static_cast<int>(Reject::SameState); ++r) {

@@ -1,0 +1,242 @@
+// Mode core: see mode_core.hpp (seed 001 §3.6.1, Table 3.11, §6.7, §6.8, App. H.1.1).
+#include "firmware/common/mode_core.hpp"
+
+#include "drivers/magnetometer/mag_units.hpp"
+
+namespace adcs::fw {
+
+namespace {
+
+/// Magnetometer noise limit for the seed's sensor (3° angular 1σ ≈ 2 uT per axis at 36 uT,
+/// seed 001 §4.6.1): per-sample second difference² above 6·(6 uT)² — a healthy unit exceeds
+/// it with probability ~0.2 %, a unit with ≥ 10 uT noise in more than half of the samples.
+constexpr std::int64_t kMagNoiseD2Limit_nT2 = 6LL * 6000 * 6000;
+
+}  // namespace
+
+RamNvm::RamNvm() {
+  for (std::uint8_t& b : mem_) b = 0xFF;  // erased, like a blank EEPROM
+}
+
+Status RamNvm::read(std::size_t offset, std::uint8_t* data, std::size_t len) {
+  if (offset > sizeof mem_ || len > sizeof mem_ - offset) return Status::OutOfRange;
+  for (std::size_t i = 0; i < len; ++i) data[i] = mem_[offset + i];
+  return Status::Ok;
+}
+
+Status RamNvm::write_page(std::size_t offset, const std::uint8_t* data, std::size_t len) {
+  if (offset > sizeof mem_ || len > sizeof mem_ - offset) return Status::OutOfRange;
+  if (len > 0 && offset / kPageSize != (offset + len - 1) / kPageSize) return Status::InvalidArgument;
+  for (std::size_t i = 0; i < len; ++i) mem_[offset + i] = data[i];
+  return Status::Ok;
+}
+
+ModeCore::ModeCore(modes::Board board, const ModeHardware& mh)
+    : board_(board),
+      start_(mh.start),
+      reset_cause_(mh.reset_cause),
+      store_(mh.nvm != nullptr ? *mh.nvm : static_cast<hal::Nvm&>(ram_), modes::adcs_record_specs(),
+             modes::kRecCount),
+      machine_(modes::ModeConfig{}),
+      sup_(modes::SupervisorConfig{}) {}
+
+modes::SupervisorConfig ModeCore::supervisor_config() const {
+  modes::SupervisorConfig c{};
+  c.board = board_;
+  c.magnetorquer_set = cfg_.magnetorquer_set;
+  c.mag.noise_d2_limit = kMagNoiseD2Limit_nT2;
+  return c;
+}
+
+Status ModeCore::init(TimeUs now_us) {
+  Status s = store_.init();
+  std::uint8_t buf[modes::kConfigSize] = {};
+  if (ok(store_.read(modes::kRecConfig, buf, modes::kConfigSize))) {
+    const modes::ConfigParams p = modes::decode_config(buf);
+    if (ok(modes::validate(p))) cfg_ = p;
+  }
+  modes::ModeConfig mc{};
+  mc.board = board_;
+  mc = modes::to_mode_config(cfg_, mc);
+  if (!ok(modes::validate(mc))) {
+    mc = modes::ModeConfig{};
+    mc.board = board_;
+  }
+  modes::ModePersist boot{};
+  std::uint8_t b[modes::kBootSize] = {};
+  if (ok(store_.read(modes::kRecBoot, b, modes::kBootSize))) boot = modes::decode_boot(b);
+  // docs/MODES.md: a lost boot record prefers detumbling to another 35-minute wait.
+  if (store_.state(modes::kRecBoot) == modes::RecordState::DefaultsLoaded) boot.detumble_started = 1;
+  if (start_ == StartMode::Detumble) {
+    mc.diagnostics_enabled = false;  // bench start: straight into DETUMBLE
+    boot.detumble_started = 1;
+  }
+  machine_ = modes::ModeMachine(mc);
+  sup_ = modes::Supervisor(supervisor_config());
+  modes::FdiEvent drop{};
+  while (sup_.events().pop(drop)) {
+  }
+  machine_.power_on(ms(now_us), reset_cause_, boot);
+  last_mode_ = modes::Mode::Off;
+  drain(ms(now_us));
+  persist();
+  init_status_ = s;
+  return s;
+}
+
+ModeDecision ModeCore::decide() const {
+  ModeDecision d{};
+  const modes::StateActivities a = machine_.activities();
+  d.sample_mag = (a.sensors & modes::kSensMagnetometer) != 0;
+  d.estimate = a.estimator == modes::Estimator::Attitude;
+  d.controller = a.controller;
+  d.actuators_allowed = machine_.actuators_allowed();
+  d.detumble = a.controller == modes::Controller::Simple && d.actuators_allowed;
+  if (start_ == StartMode::Boot) {
+    const int m = sup_.active_mag();
+    // The working unit first; the other stays in the vote only while it is healthy too.
+    std::uint8_t mask = 0;
+    for (int u = 0; u < modes::kMagUnits; ++u) {
+      if (sup_.mag_fault(u) == modes::SensorFault::None) mask = static_cast<std::uint8_t>(mask | (1U << u));
+    }
+    d.mag_unit_mask = m < 0 ? 0 : mask;
+  }
+  return d;
+}
+
+void ModeCore::mag_samples(const drivers::MagCounts& a, const drivers::MagCounts& b, std::int32_t lsb_nT) {
+  if (!fed_since_entry_) {
+    fed_since_entry_ = true;  // first period after sampling (re)started: nothing was requested
+    return;
+  }
+  const drivers::MagCounts* u[modes::kMagUnits] = {&a, &b};
+  for (int i = 0; i < modes::kMagUnits; ++i) {
+    std::int32_t nT[3];
+    for (int k = 0; k < 3; ++k) nT[k] = drivers::counts_to_nT(u[i]->b_B[k], lsb_nT);
+    sup_.mag_sample(i, u[i]->valid, nT);
+  }
+  if (machine_.mode() == modes::Mode::Diagnostics) ++diag_periods_;
+}
+
+modes::DiagResult ModeCore::diagnostics_verdict() {
+  if (diag_periods_ < kDiagSamples) return modes::DiagResult::Pending;
+  const std::uint8_t f = sup_.faults();
+  if ((f & (modes::kFaultNoMagnetometer | modes::kFaultNoActuators)) != 0) return modes::DiagResult::FailNoWorkingSet;
+  for (int u = 0; u < modes::kMagUnits; ++u) {
+    if (sup_.mag_fault(u) != modes::SensorFault::None) return modes::DiagResult::Recovered;
+  }
+  return modes::DiagResult::Pass;
+}
+
+void ModeCore::step(TimeUs now_us, bool detumble_done, modes::RateInput rate) {
+  const std::uint64_t t = ms(now_us);
+  modes::StepInput in{};
+  in.t_ms = t;
+  in.rate = rate;
+  in.detumble_done = detumble_done;
+  in.diag = machine_.mode() == modes::Mode::Diagnostics ? diagnostics_verdict() : modes::DiagResult::Pending;
+  in.faults = start_ == StartMode::Boot ? sup_.faults() : 0;
+  machine_.step(in);
+  maybe_retry(t);
+  drain(t);
+  persist();
+}
+
+void ModeCore::maybe_retry(std::uint64_t t_ms) {
+  if (start_ != StartMode::Boot || machine_.mode() != modes::Mode::Idle || !machine_.actuators_prohibited() ||
+      machine_.storm_hold() || !machine_.detumble_due(t_ms) || retries_ >= kDiagRetries) {
+    return;
+  }
+  if (retries_ > 0 && t_ms - last_retry_ms_ < kDiagRetryGapMs) return;
+  if (machine_.retry_diagnostics(t_ms)) {
+    ++retries_;
+    ++counters_.diag_retries;
+    last_retry_ms_ = t_ms;
+  }
+}
+
+void ModeCore::drain(std::uint64_t t_ms) {
+  const modes::Mode now = machine_.mode();
+  if (now != last_mode_ && now == modes::Mode::Diagnostics) {
+    // A fresh check: the monitors start from no fault (a reset gives the same).
+    modes::FdiEvent e{};
+    while (sup_.events().pop(e)) {
+      ModeLogEntry l{};
+      l.t_ms = t_ms;
+      l.fdi = true;
+      l.fault = e;
+      log_.push(l);
+    }
+    sup_ = modes::Supervisor(supervisor_config());
+    while (sup_.events().pop(e)) {
+    }
+    diag_periods_ = 0;
+    fed_since_entry_ = false;
+  }
+  if (now != last_mode_ && !machine_.activities().sensors) fed_since_entry_ = false;
+  last_mode_ = now;
+
+  modes::Event ev{};
+  while (machine_.events().pop(ev)) {
+    if (ev.from != ev.to) ++counters_.transitions;
+    if (ev.command && ev.reject != modes::Reject::None) ++counters_.commands_rejected;
+    ModeLogEntry l{};
+    l.t_ms = ev.t_ms;
+    l.mode = ev;
+    log_.push(l);
+  }
+  modes::FdiEvent f{};
+  while (sup_.events().pop(f)) {
+    if ((f.kind == modes::FdiEventKind::MagFault || f.kind == modes::FdiEventKind::GyroFault ||
+         f.kind == modes::FdiEventKind::CoilFault) && f.detail != 0) {
+      ++counters_.faults_detected;
+    }
+    if (f.kind == modes::FdiEventKind::MagSwitched) ++counters_.mag_switches;
+    ModeLogEntry l{};
+    l.t_ms = t_ms;
+    l.fdi = true;
+    l.fault = f;
+    log_.push(l);
+  }
+  modes::StoreEvent se{};
+  while (store_.events().pop(se)) ++counters_.store_events;
+}
+
+void ModeCore::persist() {
+  if (!machine_.persist_due()) return;
+  std::uint8_t b[modes::kBootSize];
+  modes::encode(machine_.persist(), b);
+  if (ok(store_.write(modes::kRecBoot, b, modes::kBootSize))) {
+    machine_.persist_written();
+    ++counters_.persist_writes;
+  } else {
+    ++counters_.persist_failures;  // retried at the next step
+  }
+}
+
+void ModeCore::housekeeping(TimeUs now_us) {
+  (void)store_.scrub_step();  // failures are store events, counted by drain()
+  drain(ms(now_us));
+}
+
+modes::CommandResult ModeCore::request(TimeUs now_us, modes::Mode target) {
+  const modes::CommandResult r = machine_.request(ms(now_us), target);
+  if (r.accepted) retries_ = 0;
+  drain(ms(now_us));
+  persist();
+  return r;
+}
+
+modes::CommandResult ModeCore::request_diagnostics(TimeUs now_us) {
+  const modes::CommandResult r = machine_.request_diagnostics(ms(now_us));
+  drain(ms(now_us));
+  return r;
+}
+
+modes::CommandResult ModeCore::request_clear_prohibition(TimeUs now_us) {
+  const modes::CommandResult r = machine_.request_clear_prohibition(ms(now_us));
+  drain(ms(now_us));
+  return r;
+}
+
+}  // namespace adcs::fw

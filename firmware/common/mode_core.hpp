@@ -1,0 +1,167 @@
+// The board-common "mode core": ModeMachine + ParamStore (on the board's EEPROM) + Supervisor
+// (FDI), driven from the applications' slots (seed 001 §3.6.1, Table 3.11, §6.7, §6.8,
+// App. H.1.1; docs/MODES.md "Firmware integration"). Integer only: ADCS1 runs it.
+//
+// Per 10 Hz control period the application does
+//   const ModeDecision d = core.decide();          // Table 3.11 for the present mode
+//   if (d.sample_mag) { chain.control(...); core.mag_samples(a, b, lsb_nT); } else chain.idle();
+//   core.step(now, detumble_done, rate);           // FDI -> machine -> persistence -> log
+// and once per second core.housekeeping(now) (parameter-store scrubbing).
+//
+// Start modes:
+//   Boot     - flight behaviour: OFF -> DIAGNOSTICS (3 s magnetometer check) -> IDLE until the
+//              §6.8 timer (persisted in the EEPROM) expires -> DETUMBLE; once detumbling has
+//              started, later boots go DIAGNOSTICS -> DETUMBLE. FDI acts: a faulty magnetometer
+//              is dropped from the vote, no working set -> IDLE, actuators prohibited.
+//   Detumble - bench/scenario start (issue D scenarios, unit tests): DIAGNOSTICS skipped, the
+//              board is in DETUMBLE from the first period; FDI only observes and counts.
+// Diagnostics retry (project policy): in IDLE with the actuators prohibited while detumbling is
+// due (timer expired or started before), DIAGNOSTICS is re-run up to kDiagRetries times,
+// kDiagRetryGapMs apart, so a transient sensor dropout during a check cannot cancel the
+// autonomous start (§6.8) for good.
+//
+// Telecommand API (for the telecommand handler): request(), request_diagnostics(),
+// request_clear_prohibition() return the machine's CommandResult (accepted or a Reject
+// reason); mode(), machine(), config(), store(), supervisor() for queries.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "common/core/stamped.hpp"
+#include "common/core/status.hpp"
+#include "drivers/magnetometer/hmc6343.hpp"
+#include "hal/nvm.hpp"
+#include "hal/watchdog.hpp"
+#include "modes/adcs_params.hpp"
+#include "modes/event_queue.hpp"
+#include "modes/fdi.hpp"
+#include "modes/mode_machine.hpp"
+#include "modes/param_store.hpp"
+
+namespace adcs::fw {
+
+enum class StartMode : std::uint8_t { Detumble, Boot };
+
+/// What the application needs besides BoardHardware for the modes; all optional.
+struct ModeHardware {
+  hal::Nvm* nvm = nullptr;            //!< board EEPROM; nullptr: RAM only (nothing persists)
+  hal::Watchdog* watchdog = nullptr;  //!< kicked by BoardApp when every slot ran
+  modes::ResetCause reset_cause = modes::ResetCause::PowerOn;  //!< from the reset controller
+  StartMode start = StartMode::Detumble;
+};
+
+/// Table 3.11 for the present mode, as the application acts on it in one control period.
+struct ModeDecision {
+  bool sample_mag = false;         //!< read the magnetometers (sensors include kSensMagnetometer)
+  bool detumble = false;           //!< B-dot drives the coils (controller Simple, allowed)
+  bool estimate = false;           //!< attitude estimation (ADCS2 1 Hz slot)
+  bool actuators_allowed = false;  //!< coils may be driven at all
+  modes::Controller controller = modes::Controller::None;
+  std::uint8_t mag_unit_mask = 0x3;  //!< bit u: unit u may enter the vote (FDI selection)
+};
+
+/// One logged machine or FDI event with the board time.
+struct ModeLogEntry {
+  std::uint64_t t_ms = 0;  //!< [ms] board time
+  bool fdi = false;        //!< false: `mode` holds the machine event; true: `fault`
+  modes::Event mode{};
+  modes::FdiEvent fault{};
+};
+
+struct ModeCounters {
+  std::uint32_t transitions = 0;     //!< mode changes
+  std::uint32_t commands_rejected = 0;
+  std::uint32_t faults_detected = 0; //!< FDI latched a sensor/actuator fault
+  std::uint32_t mag_switches = 0;    //!< active magnetometer changed
+  std::uint32_t diag_retries = 0;
+  std::uint32_t store_events = 0;    //!< repairs, defaults, write failures
+  std::uint32_t persist_writes = 0;  //!< boot-record writes
+  std::uint32_t persist_failures = 0;
+};
+
+/// NVM in RAM for boards without an EEPROM (QEMU images, clock-only constructors).
+class RamNvm final : public hal::Nvm {  // NOLINT(cppcoreguidelines-virtual-class-destructor): final, owned by value
+ public:
+  static constexpr std::size_t kPageSize = 64;
+  static constexpr std::size_t kPages = 18;  //!< the ADCS records (docs/MODES.md): 18 pages
+  RamNvm();
+  std::size_t page_size() const override { return kPageSize; }
+  std::size_t page_count() const override { return kPages; }
+  Status read(std::size_t offset, std::uint8_t* data, std::size_t len) override;
+  Status write_page(std::size_t offset, const std::uint8_t* data, std::size_t len) override;
+
+ private:
+  std::uint8_t mem_[kPageSize * kPages];
+};
+
+class ModeCore {
+ public:
+  static constexpr std::size_t kLogCapacity = 32;
+  static constexpr std::uint32_t kDiagSamples = 30;       //!< [periods] 3 s sensor check
+  static constexpr std::uint8_t kDiagRetries = 3;
+  static constexpr std::uint32_t kDiagRetryGapMs = 60000;  //!< [ms]
+  using Log = modes::EventQueue<ModeLogEntry, kLogCapacity>;
+
+  ModeCore(modes::Board board, const ModeHardware& mh);
+  ModeCore(const ModeCore&) = delete;
+  ModeCore& operator=(const ModeCore&) = delete;
+
+  /// Loads the parameter store, configures the machine and powers it on at now_us. Ok, or the
+  /// store's error (the machine then runs from the defaults and still powers on).
+  [[nodiscard]] Status init(TimeUs now_us);
+
+  /// Table 3.11 for the present mode (and the FDI's magnetometer selection).
+  ModeDecision decide() const;
+  /// The magnetometer samples of this period (only in periods with decide().sample_mag).
+  void mag_samples(const drivers::MagCounts& a, const drivers::MagCounts& b, std::int32_t lsb_nT);
+  /// End of the control period: diagnostics verdict, FDI faults, machine step, persistence, log.
+  void step(TimeUs now_us, bool detumble_done, modes::RateInput rate);
+  /// 1 Hz: background scrubbing of the parameter store (one record per call).
+  void housekeeping(TimeUs now_us);
+
+  // --- telecommand API ---
+  modes::CommandResult request(TimeUs now_us, modes::Mode target);
+  modes::CommandResult request_diagnostics(TimeUs now_us);
+  modes::CommandResult request_clear_prohibition(TimeUs now_us);
+
+  // --- queries / telemetry ---
+  modes::Mode mode() const { return machine_.mode(); }
+  StartMode start_mode() const { return start_; }
+  const modes::ModeMachine& machine() const { return machine_; }
+  const modes::ConfigParams& config() const { return cfg_; }
+  modes::ParamStore& store() { return store_; }
+  const modes::Supervisor& supervisor() const { return sup_; }
+  modes::Supervisor& supervisor() { return sup_; }
+  const modes::ModePersist& persist() const { return machine_.persist(); }  //!< boot count, reset cause
+  const ModeCounters& counters() const { return counters_; }
+  Status init_status() const { return init_status_; }
+  /// Transitions, telecommand results and FDI events, oldest first (telemetry / log drains it).
+  Log& log() { return log_; }
+
+ private:
+  static std::uint64_t ms(TimeUs t_us) { return static_cast<std::uint64_t>(t_us / 1000U); }
+  modes::SupervisorConfig supervisor_config() const;
+  modes::DiagResult diagnostics_verdict();
+  void drain(std::uint64_t t_ms);
+  void persist();
+  void maybe_retry(std::uint64_t t_ms);
+
+  modes::Board board_;
+  StartMode start_;
+  modes::ResetCause reset_cause_;
+  RamNvm ram_;
+  modes::ParamStore store_;
+  modes::ConfigParams cfg_{};
+  modes::ModeMachine machine_;
+  modes::Supervisor sup_;
+  modes::Mode last_mode_ = modes::Mode::Off;
+  std::uint32_t diag_periods_ = 0;
+  bool fed_since_entry_ = false;
+  std::uint8_t retries_ = 0;
+  std::uint64_t last_retry_ms_ = 0;
+  Status init_status_ = Status::Ok;
+  ModeCounters counters_{};
+  Log log_{};
+};
+
+}  // namespace adcs::fw
