@@ -70,6 +70,14 @@ struct BdotConfig {
   std::uint8_t outlier_window = 5;      //!< [samples] median window, 3..kMaxWindow
   Field outlier_threshold_uT{};         //!< [uT] |x − median| above => outlier (<= 0: off)
   DetectorConfig<S> done{};             //!< detumble-done detection
+  // Fast-tumble branch (docs/BDOT.md "Fast tumbles and the 10 Hz limit"): when the mean
+  // per-sample field rotation |Δb|²/|b|² (EMA, 2^-fast_shift) exceeds fast_enter_step2 the
+  // outlier window and the SVF are bypassed (their lag turns damping into spin-up above
+  // ~150 deg/s) and Ḃ(t_k) comes from the field's rotation between two samples (cross product,
+  // no half-sample lag); below fast_leave_step2 the normal path resumes.
+  Sq fast_enter_step2{};                //!< [rad²] per sample; 0: branch off (seed preset)
+  Sq fast_leave_step2{};                //!< [rad²] per sample, <= fast_enter_step2
+  std::uint8_t fast_shift = 3;          //!< EMA coefficient 2^-shift
 
   /// Seed 001 §7.3: C_d = 6000, w_c = 0.7 rad/s, T_s = 0.1 s, no magnet compensation.
   static constexpr BdotConfig seed();
@@ -96,6 +104,7 @@ struct BdotFaults {
   std::uint32_t gaps = 0;      //!< filter re-seeded because samples were too far apart
   std::uint32_t outliers = 0;  //!< axis-samples replaced by the median
   std::uint32_t reseeds = 0;   //!< persistent steps accepted (outlier window re-seeded)
+  std::uint32_t fast_entries = 0;  //!< entries into the fast-tumble branch
 };
 
 template <class S>
@@ -108,6 +117,7 @@ struct BdotOutput {
   typename N::Gain gain{};                   //!< [A m²/(uT/s)] gain applied this step
   SampleVerdict verdict = SampleVerdict::kNotConfigured;
   std::uint8_t saturated_axes = 0;           //!< bit i: axis i clipped to ±m_max
+  bool fast_tumble = false;                  //!< the fast-tumble branch produced m_B
 };
 
 template <class S>
@@ -140,6 +150,8 @@ class Bdot {
   SampleVerdict check(const MagSample<S>& s, TimeUs t);
   BdotOutput<S> reject(SampleVerdict v, TimeUs t);
   Vec3T<Dipole> law(const Vec3T<Rate>& b_dot, const Vec3T<Field>& b, Gain& g, std::uint8_t& sat) const;
+  bool update_fast(const Vec3T<Field>& x);
+  Vec3T<Rate> cross_rate_bdot(const Vec3T<Field>& b, const Vec3T<Field>& b_prev) const;
 
   BdotConfig<S> cfg_{};
   bool configured_ = false;
@@ -157,6 +169,11 @@ class Bdot {
   TimeUs t_accepted_ = 0;
   std::uint16_t bad_run_ = 0;
   Vec3T<Dipole> m_last_{};
+  Real inv_ts_{};            // [1/s]
+  Vec3T<Field> x_prev_{};    // last accepted raw sample (fast branch)
+  bool have_prev_ = false;
+  bool fast_ = false;
+  Sq lp_step2_{};            // EMA of |Δb|² [uT²]
 };
 
 // ---- configuration presets (constexpr: double only at compile time) ----
@@ -182,6 +199,8 @@ constexpr BdotConfig<S> BdotConfig<S>::seed() {
   c.outlier_threshold_uT = N::template from<Field>(10.0);
   c.done.enter_rate2 = N::template from<Sq>((0.15 * 0.017453292519943295) * (0.15 * 0.017453292519943295));
   c.done.leave_rate2 = N::template from<Sq>((0.30 * 0.017453292519943295) * (0.30 * 0.017453292519943295));
+  c.fast_enter_step2 = N::template from<Sq>(0.0);  // the seed has no fast-tumble branch
+  c.fast_leave_step2 = N::template from<Sq>(0.0);
   return c;
 }
 
@@ -195,6 +214,11 @@ constexpr BdotConfig<S> BdotConfig<S>::designed() {
   constexpr double kN = 1.0777e-3;  // [rad/s]
   constexpr double kSinXi = 0.99027;  // sin 98°
   c.k_sched = N::template from<Gain>(2.0 * kN * (1.0 + kSinXi) * 0.0017 * 1.0e6);
+  // The magnetometer noise (3 deg 1σ, §4.6.1) alone gives 2σ² = 0.0055 rad² per sample; the
+  // thresholds sit above it: enter at 0.15² (true rotation 0.13 rad = 75 deg/s at 10 Hz), leave
+  // at 0.12² (0.094 rad = 54 deg/s), where the SVF lag (atan(ω/w_c) ≈ 57°) still damps.
+  c.fast_enter_step2 = N::template from<Sq>(0.15 * 0.15);
+  c.fast_leave_step2 = N::template from<Sq>(0.12 * 0.12);
   return c;
 }
 

@@ -28,7 +28,10 @@ Status Bdot<S>::configure(const BdotConfig<S>& c) {
   const bool ok_done = c.done.shift >= 1 && c.done.shift <= 20 &&
                        !N::sq_less(c.done.leave_rate2, kOneSq, c.done.enter_rate2) &&
                        !N::sq_less(kOneSq, kOneSq, c.done.leave_rate2);
-  if (!(ok_rates && ok_window && ok_gain && ok_limits && ok_done)) {
+  // fast branch: leave <= enter <= 1 rad² per sample, EMA shift 0..8
+  const bool ok_fast = c.fast_shift <= 8 && !N::sq_less(c.fast_enter_step2, kOneSq, c.fast_leave_step2) &&
+                       !N::sq_less(kOneSq, kOneSq, c.fast_enter_step2);
+  if (!(ok_rates && ok_window && ok_gain && ok_limits && ok_done && ok_fast)) {
     return Status::InvalidArgument;
   }
   cfg_ = c;
@@ -39,6 +42,7 @@ Status Bdot<S>::configure(const BdotConfig<S>& c) {
     b_ = c.wc_rad_s;
   }
   svf_.set_coefficients(a_, b_);
+  inv_ts_ = N::template div<Real>(N::template from<Real>(1.0), c.ts_s);
   outlier_.configure(c.outlier_window, c.outlier_threshold_uT);
   det_.configure(c.done);
   b2_floor_ = N::norm2(Vec3T<Field>{c.b_floor_uT, Field{}, Field{}});
@@ -59,6 +63,67 @@ void Bdot<S>::reset() {
   bad_run_ = 0;
   m_last_ = {};
   last_raw_ = {};
+  have_prev_ = false;
+  fast_ = false;
+  lp_step2_ = Sq{};
+}
+
+// Ḃ at t_k of a field turning between two samples: for a rotation ω over T_s,
+// (b_k × b_{k−1})/|b|² = sin θ · ω̂⊥ ≈ ω⊥ T_s, so Ḃ(t_k) = −ω⊥ × b_k = −(c_n × b_k)/T_s with
+// c_n = (b_k × b_{k−1})/|b_k|². Unlike the difference (b_k − b_{k−1})/T_s (the chord, i.e.
+// Ḃ at t_k − T_s/2) it has no half-sample lag, and its direction stays right up to θ = π
+// (|ω⊥| < π/T_s = 1800 deg/s at 10 Hz, the aliasing limit). Field-typed intermediates: c in
+// uT² (Q16 on ADCS1: |b| <= 181 uT, the HMC6343 range is checked before), c_n dimensionless.
+// The result is Ḃ predicted to the centre of the coming actuation (the coils hold m for
+// 88 ms while the body turns by up to 1.3 rad at 866 deg/s).
+template <class S>
+Vec3T<typename Num<S>::Rate> Bdot<S>::cross_rate_bdot(const Vec3T<Field>& b, const Vec3T<Field>& b_prev) const {
+  const auto mul = [](Field u, Field v) { return N::template mul<Field>(u, v); };
+  const Vec3T<Field> c{mul(b.y, b_prev.z) - mul(b.z, b_prev.y), mul(b.z, b_prev.x) - mul(b.x, b_prev.z),
+                       mul(b.x, b_prev.y) - mul(b.y, b_prev.x)};
+  const Field b2 = mul(b.x, b.x) + mul(b.y, b.y) + mul(b.z, b.z);
+  // 1/|b|² [1/uT²] once (Coef: Q24 on ADCS1, relative resolution 2e-4 at 60 uT), then c_n
+  const Coef inv_b2 = N::template div<Coef>(N::template from<Field>(1.0), b2);
+  Vec3T<Field> cn{};
+  for (int i = 0; i < 3; ++i) {
+    cn[i] = N::template mul<Field>(c[i], inv_b2);
+  }
+  const auto cross_cn = [&](const Vec3T<Field>& v) {
+    return Vec3T<Field>{mul(cn.y, v.z) - mul(cn.z, v.y), mul(cn.z, v.x) - mul(cn.x, v.z),
+                        mul(cn.x, v.y) - mul(cn.y, v.x)};
+  };
+  // Predict the field to the centre of the coming actuation (sample ≈ t_k, coils on for
+  // 88 ms from t_k): b(t_k + T_s/2) ≈ b_k + (T_s/2) Ḃ(t_k) = b_k − e/2 with e = c_n × b_k.
+  const Vec3T<Field> e0 = cross_cn(b);
+  Vec3T<Field> b_mid{};
+  for (int i = 0; i < 3; ++i) {
+    b_mid[i] = b[i] - N::template mul<Field>(e0[i], N::template from<Coef>(0.5));
+  }
+  const Vec3T<Field> e = cross_cn(b_mid);
+  Vec3T<Rate> d{};
+  for (int i = 0; i < 3; ++i) {
+    d[i] = -N::template mul<Rate>(inv_ts_, e[i]);
+  }
+  return d;
+}
+
+template <class S>
+bool Bdot<S>::update_fast(const Vec3T<Field>& x) {
+  static constexpr Sq kZero = N::template from<Sq>(0.0);
+  if (!have_prev_ || !N::sq_less(kZero, N::template from<Sq>(1.0), cfg_.fast_enter_step2)) {
+    return false;  // no previous sample, or the branch is off (enter == 0)
+  }
+  N::ema(lp_step2_, N::norm2(x - x_prev_), cfg_.fast_shift);
+  const Sq b2 = N::norm2(x);
+  if (!fast_ && !N::sq_less(lp_step2_, cfg_.fast_enter_step2, b2)) {
+    fast_ = true;
+    ++faults_.fast_entries;
+  } else if (fast_ && N::sq_less(lp_step2_, cfg_.fast_leave_step2, b2)) {
+    fast_ = false;
+    svf_.reset();  // stale state: re-seed the normal path on its next sample
+    outlier_.reset();
+  }
+  return fast_;
 }
 
 template <class S>
@@ -149,11 +214,26 @@ BdotOutput<S> Bdot<S>::step(const MagSample<S>& s, TimeUs t) {
     ++faults_.gaps;
     svf_.reset();
     outlier_.reset();
+    have_prev_ = false;
   }
   have_accepted_ = true;
   t_accepted_ = t;
 
   BdotOutput<S> out{};
+  if (update_fast(s.b_B_uT)) {
+    const Vec3T<Rate> d = cross_rate_bdot(s.b_B_uT, x_prev_);
+    x_prev_ = s.b_B_uT;
+    const bool done = det_.update(d, s.b_B_uT);
+    m_last_ = law(d, s.b_B_uT, out.gain, out.saturated_axes);
+    out.verdict = SampleVerdict::kAccepted;
+    out.fast_tumble = true;
+    out.m_B = {m_last_, t, true};
+    out.b_dot_B = {d, t, true};
+    out.detumbled = {done, t, true};
+    return out;
+  }
+  x_prev_ = s.b_B_uT;
+  have_prev_ = true;
   const typename OutlierFilter<S>::Result r = outlier_.apply(s.b_B_uT);
   for (int i = 0; i < 3; ++i) {
     faults_.outliers += (r.replaced >> i) & 1U;

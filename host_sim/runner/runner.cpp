@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 
 #include "host_sim/env/environment_model.hpp"
 #include "host_sim/runner/csv_log.hpp"
+#include "host_sim/runner/detumble_metrics.hpp"
 #include "host_sim/runner/firmware_node.hpp"
 #include "host_sim/truth/disturbances.hpp"
 #include "host_sim/truth/rigid_body.hpp"
@@ -24,7 +26,6 @@ namespace {
 constexpr double kDeg = 180.0 / M_PI;
 constexpr TimeUs kPeriodUs = 100000;    // firmware control period (kControlPeriodUs)
 constexpr TimeUs kSlowPhaseUs = 50000;  // 1 Hz slot phase (kSlowOffsetUs)
-constexpr double kDetumbledDegS = 0.3;  // seed 001 Table 7.1: every axis below ±0.3 deg/s
 
 class Progress {
  public:
@@ -66,9 +67,8 @@ DeviceTruth device_truth(double t, const math::Vec3d& b_B, const RigidBodyState&
 struct Totals {
   double e_coil = 0.0, e_driver = 0.0, e_board = 0.0, t_sunlit = 0.0;  // [J], [J], [J], [s]
   double max_rate = 0.0, min_alt = 1e30, max_alt = 0.0;
-  double truth_settled_s = 0.0;  // last time some axis was above kDetumbledDegS
+  double max_coil_current_A = 0.0;
   double fw_settled_s = 0.0;     // last time the firmware's detumbled flag was false
-  bool truth_ever_above = false;
 };
 
 /// One control period [t, t + 0.1 s): polls the boards at t, at every actuation edge of the
@@ -128,6 +128,11 @@ class PeriodStepper {
     const math::Vec3d m = o.dipole_B.cwiseProduct(sc_.actuators.dipole_scale);
     const math::Vec3d b_B = math::rotate(x.q_BN, es_->env.b_N);
     step(x, inertia_, tau_dist + magnetic_torque(m, b_B), dt, sc_.integrator);
+    for (int c = 0; c < kNumCoils; ++c) {
+      const auto i = static_cast<std::size_t>(c);
+      tot.max_coil_current_A = std::fmax(tot.max_coil_current_A,
+                                         std::fmax(std::fabs(o.current_avg_A[i]), std::fabs(o.current_end_A[i])));
+    }
     tot.e_coil += o.coil_power_total_W * dt;
     tot.e_driver += o.driver_power_total_W * dt;
     m_sum_ += m * dt;
@@ -200,6 +205,9 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   ActuatorConfig act_cfg = seed_actuator_config();
   for (double& tc : act_cfg.coil_temp_C) tc = sc.actuators.coil_temp_C;
   SimActuators actuators(act_cfg, 0.0);
+  for (int axis = 0; axis < 3; ++axis)
+    if (sc.actuators.axis_lost[axis])
+      for (int set = 0; set < 3; ++set) actuators.set_coil_open(coil_index(axis, set), true);
   std::vector<std::unique_ptr<FirmwareNode>> nodes;
   for (const std::string& b : sc.boards) nodes.push_back(make_firmware_node(b, sc, actuators));
   PeriodStepper stepper(sc, inertia, actuators, nodes);
@@ -214,6 +222,7 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   Progress progress(opt.progress, static_cast<double>(periods) * dt);
   Totals tot;
   tot.max_rate = x.omega_BN_B.norm();
+  DetumbleMetrics detumble(sc.detumble, envm.orbit_period_s());
   double board_mW = 0.0;
   for (const auto& n : nodes) board_mW += n->board_power_mW();
 
@@ -225,13 +234,11 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     LogRow row;
     if (log_now) row = truth_row(t, x, es, tau_dist);
 
-    if ((x.omega_BN_B * kDeg).cwiseAbs().maxCoeff() >= kDetumbledDegS) {
-      tot.truth_settled_s = t;
-      tot.truth_ever_above = true;
-    }
+    const math::Vec3d omega0 = x.omega_BN_B;
     math::Vec3d m_avg;
     double p_avg = 0.0;
     stepper.run(k, x, es, tau_dist, tot, m_avg, p_avg);
+    detumble.update(t, dt, omega0, p_avg, nodes.empty() || std::strcmp(nodes.front()->mode(), "detumble") == 0);
     if (!nodes.empty() && !nodes.front()->telemetry().detumbled) tot.fw_settled_s = t + dt;
 
     if (log_now) {
@@ -256,7 +263,6 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const math::Vec3d w = x.omega_BN_B * kDeg;
-  const bool truth_done = (w.cwiseAbs().maxCoeff() < kDetumbledDegS);
   const double per = t_end > 0.0 ? 1e3 / t_end : 0.0;
   nlohmann::ordered_json j;
   j["sim_time_s"] = t_end;
@@ -276,12 +282,8 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   j["sunlit_fraction"] = t_end > 0.0 ? tot.t_sunlit / t_end : 0.0;
   j["min_altitude_km"] = tot.min_alt * 1e-3;
   j["max_altitude_km"] = tot.max_alt * 1e-3;
-  // truth: time from which every axis stayed below 0.3 deg/s (seed Table 7.1), null if never
-  if (truth_done) j["detumble_time_s"] = tot.truth_ever_above ? tot.truth_settled_s + dt : 0.0;
-  else j["detumble_time_s"] = nullptr;
-  j["detumble_time_orbits"] = truth_done && envm.orbit_period_s() > 0.0
-                                  ? nlohmann::ordered_json(j["detumble_time_s"].get<double>() / envm.orbit_period_s())
-                                  : nlohmann::ordered_json(nullptr);
+  detumble.coil_current(tot.max_coil_current_A);
+  detumble.write(j, t_end);
   // firmware: time from which the first board's detumbled flag stayed set, null if not set
   const bool fw_done = !nodes.empty() && nodes.front()->telemetry().detumbled;
   j["fw_detumbled_time_s"] = fw_done ? nlohmann::ordered_json(tot.fw_settled_s) : nlohmann::ordered_json(nullptr);

@@ -119,9 +119,25 @@ void read_devices(TomlReader& r, Scenario& s) {
   m.mag_misalignment_deg = r.vec3("sensors.magnetometer_misalignment_deg", m.mag_misalignment_deg);
   m.gyro_bias_deg_s = r.vec3("sensors.gyro_bias_deg_s", m.gyro_bias_deg_s);
   m.gyro_noise_deg_s = r.number("sensors.gyro_noise_deg_s", m.gyro_noise_deg_s);
-  s.actuators.coil_temp_C = r.number("actuators.coil_temp_C", s.actuators.coil_temp_C);
+  s.actuators.coil_temp_C = r.number("actuators.coil_temperature_C", s.actuators.coil_temp_C);
+  if (!(s.actuators.coil_temp_C >= -60.0 && s.actuators.coil_temp_C <= 150.0))
+    r.fail("actuators.coil_temperature_C", "must be in [-60, 150] degC");
   s.actuators.dipole_scale = r.vec3("actuators.dipole_scale", s.actuators.dipole_scale);
+  for (const std::string& a : r.strings("actuators.coil_axes_lost", {})) {
+    if (a != "x" && a != "y" && a != "z") r.fail("actuators.coil_axes_lost", "axes are \"x\", \"y\", \"z\"");
+    s.actuators.axis_lost[a[0] - 'x'] = true;
+  }
   s.detumble_enabled = r.boolean("firmware.detumble_enabled", s.detumble_enabled);
+  const std::string ctrl = r.string("firmware.bdot", "designed");
+  if (ctrl == "designed") s.bdot_preset = BdotPreset::kDesigned;
+  else if (ctrl == "seed") s.bdot_preset = BdotPreset::kSeed;
+  else r.fail("firmware.bdot", "expected \"designed\" or \"seed\"");
+  s.bdot_wc_rad_s = r.number("firmware.bdot_wc_rad_s", 0.0);
+  if (!(s.bdot_wc_rad_s >= 0.0 && s.bdot_wc_rad_s <= 20000.0))
+    r.fail("firmware.bdot_wc_rad_s", "must be in [0, 20000] rad/s (0: the preset's w_c)");
+  s.detumble.threshold_deg_s = r.positive("detumble.threshold_deg_s", s.detumble.threshold_deg_s);
+  s.detumble.hold_orbits = r.number("detumble.hold_orbits", s.detumble.hold_orbits);
+  if (!(s.detumble.hold_orbits >= 0.0)) r.fail("detumble.hold_orbits", "must be >= 0");
   s.adcs1_board_mW = r.number("power.adcs1_board_mW", s.adcs1_board_mW);
   s.adcs2_board_mW = r.number("power.adcs2_board_mW", s.adcs2_board_mW);
 }

@@ -27,6 +27,16 @@ struct SensorErrors {
 struct ActuatorErrors {
   double coil_temp_C = 30.0;                      //!< [°C] coil temperature (resistance)
   math::Vec3d dipole_scale = math::Vec3d::Ones(); //!< [-] per-axis dipole scale factor
+  bool axis_lost[3] = {false, false, false};      //!< every coil of the axis open (seed Table 7.2)
+};
+
+/// Which B-dot configuration the boards run (control/bdot BdotConfig presets).
+enum class BdotPreset { kDesigned, kSeed };
+
+/// Detumble scoring (summary metrics detumble_time_s, energy_to_detumble_mWh, ...).
+struct DetumbleScoring {
+  double threshold_deg_s = 0.3;  //!< [deg/s] every body axis below (seed 001 Table 7.1)
+  double hold_orbits = 1.0;      //!< [orbits] must stay below at least this long
 };
 
 /// Placeholder fault entry ([[faults]] in the scenario): recorded, not yet injected.
@@ -65,6 +75,9 @@ struct Scenario {
   ActuatorErrors actuators;
   std::vector<Fault> faults;
   bool detumble_enabled = true;   //!< firmware detumble mode flag (the apps' default: on)
+  BdotPreset bdot_preset = BdotPreset::kDesigned;
+  double bdot_wc_rad_s = 0.0;     //!< [rad/s] > 0 overrides the preset's SVF cutoff w_c
+  DetumbleScoring detumble;
   double adcs1_board_mW = 57.0;   //!< [mW] ADCS1 electronics, seed 001 Table H.9 "Standby"
   double adcs2_board_mW = 395.0;  //!< [mW] ADCS2 electronics, seed 001 Table H.9 "Standby"
   // outputs
