@@ -10,3 +10,7 @@ adcs_flight_library(adcs_modes
   fdi.cpp
 )
 target_link_libraries(adcs_modes PUBLIC adcs_common)
+
+# Telecommand dispatcher (Table H.1 over the dictionary, authentication, state checks).
+adcs_flight_library(adcs_tc_dispatch tc_dispatch.cpp tc_config.cpp)
+target_link_libraries(adcs_tc_dispatch PUBLIC adcs_modes)

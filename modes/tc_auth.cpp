@@ -134,7 +134,7 @@ AuthResult TcAuthenticator::verify(const TcFrame& f, std::size_t& body_len) {
   return AuthResult::Accepted;
 }
 
-AuthResult TcAuthenticator::rekey(const TcFrame& f) {
+AuthResult TcAuthenticator::rekey(const TcFrame& f, std::size_t body_offset) {
   if (!root_set_) return refuse(AuthResult::BadRekey);
   std::uint64_t seq = 0;
   std::size_t n = 0;
@@ -144,14 +144,15 @@ AuthResult TcAuthenticator::rekey(const TcFrame& f) {
   const bool counter_known = store_.read(kRecReplay, rb, sizeof rb) == Status::Ok;
   // With the counter lost the floor in the body is all we have (residual risk: docs/MODES.md).
   if (counter_known && seq <= last_seq_) return refuse(AuthResult::Replay);
-  if (n != kRekeyBodySize) return refuse(AuthResult::BadRekey);
-  const std::uint8_t new_id = f.payload[0];
+  if (body_offset > n || n - body_offset != kRekeyBodySize) return refuse(AuthResult::BadRekey);
+  const std::uint8_t* body = f.payload + body_offset;
+  const std::uint8_t new_id = body[0];
   if (new_id == 0 || new_id == kRootKeyId) return refuse(AuthResult::BadRekey);
-  const std::uint64_t floor = get_be64(f.payload + 1);
+  const std::uint64_t floor = get_be64(body + 1);
   KeyRecord k;
   std::uint8_t pad[kSha256Digest];
   key_pad(root_, seq, new_id, pad);
-  for (std::size_t i = 0; i < kKeySize; ++i) k.key[i] = static_cast<std::uint8_t>(f.payload[9 + i] ^ pad[i]);
+  for (std::size_t i = 0; i < kKeySize; ++i) k.key[i] = static_cast<std::uint8_t>(body[9 + i] ^ pad[i]);
   std::memset(pad, 0, sizeof pad);
   k.key_id = new_id;
   k.key_set = 1;

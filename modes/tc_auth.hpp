@@ -84,8 +84,9 @@ class TcAuthenticator {
   /// Session-key command. On Accepted the counter is already persisted; body_len is the
   /// command body length (payload without trailer).
   AuthResult verify(const TcFrame& f, std::size_t& body_len);
-  /// Root-key re-key command (body layout above).
-  AuthResult rekey(const TcFrame& f);
+  /// Root-key re-key command (body layout above). The tag covers the whole body; the re-key
+  /// fields start at body_offset (1 when the body starts with a dictionary command id).
+  AuthResult rekey(const TcFrame& f, std::size_t body_offset = 0);
 
   bool has_key() const { return key_set_; }
   std::uint8_t key_id() const { return key_id_; }

@@ -24,11 +24,14 @@ SRC = os.path.join(ROOT, "dictionary", "adcs.json")
 OUT_FLIGHT = os.path.join(ROOT, "can_protocol", "dictionary", "dictionary_gen.hpp")
 OUT_GROUND = os.path.join(ROOT, "ground", "dictionary_text_gen.hpp")
 OUT_DOC = os.path.join(ROOT, "docs", "DICTIONARY.md")
+NOTES = os.path.join(ROOT, "dictionary", "notes.md")  # hand-written prose appended to DICTIONARY.md
 
 INT_LIMITS = {"u8": (0, 255), "u16": (0, 65535), "u32": (0, 4294967295),
               "i8": (-128, 127), "i16": (-32768, 32767), "i32": (-2147483648, 2147483647)}
 TYPES = {"u8": "U8", "u16": "U16", "u32": "U32", "i8": "I8", "i16": "I16", "i32": "I32",
-         "f32": "F32", "tle": "Tle"}
+         "f32": "F32", "tle": "Tle", "key": "Key"}
+BLOBS = ("tle", "key")  # fixed-size byte strings: no numeric range
+AUTH = {"session": "Session", "open": "Open", "root": "Root"}
 
 
 class DictError(Exception):
@@ -52,7 +55,7 @@ def cstr(s):
 def check_range(what, t, lo, hi):
     if t not in TYPES:
         raise DictError(f"{what}: unknown type {t}")
-    if t == "tle":
+    if t in BLOBS:
         return
     if lo > hi:
         raise DictError(f"{what}: min {lo} > max {hi}")
@@ -65,8 +68,8 @@ def check_range(what, t, lo, hi):
 def range_init(t, lo, hi):
     if t == "f32":
         return f"{{ValueType::F32, 0, 0, {float(lo)!r}F, {float(hi)!r}F}}"
-    if t == "tle":
-        return "{ValueType::Tle, 0, 0, 0.0F, 0.0F}"
+    if t in BLOBS:
+        return f"{{ValueType::{TYPES[t]}, 0, 0, 0.0F, 0.0F}}"
     return f"{{ValueType::{TYPES[t]}, {lo}LL, {hi}LL, 0.0F, 0.0F}}"
 
 
@@ -93,8 +96,10 @@ def validate(d):
         for s in c["states"] + ([c["goto"]] if "goto" in c else []):
             if s not in states:
                 raise DictError(f"command {c['name']}: unknown state {s}")
-        if len(c["args"]) > 4:
-            raise DictError(f"command {c['name']}: at most 4 arguments")
+        if len(c["args"]) > 6:
+            raise DictError(f"command {c['name']}: at most 6 arguments")
+        if c.get("auth", "session") not in AUTH:
+            raise DictError(f"command {c['name']}: auth must be one of {sorted(AUTH)}")
         for a in c["args"]:
             check_range(f"{c['name']}.{a['name']}", a["type"], a.get("min", 0), a.get("max", 0))
         if "sets" in c and c["sets"] not in pnames:
@@ -113,7 +118,7 @@ def validate(d):
 
 
 def wire_sizes(t):
-    return {"u8": 1, "i8": 1, "u16": 2, "i16": 2, "u32": 4, "i32": 4, "f32": 4, "tle": 138}[t]
+    return {"u8": 1, "i8": 1, "u16": 2, "i16": 2, "u32": 4, "i32": 4, "f32": 4, "tle": 138, "key": 32}[t]
 
 
 def node_mask(d, names):
@@ -205,7 +210,8 @@ def gen_flight(d, h):
         goto = states.index(c["goto"]) if "goto" in c else -1
         sets = pid[c["sets"]] if "sets" in c else -1
         cmds.append(f"    {{{cstr(c['name'])}, {c['id']}, 0x{node_mask(d, c['nodes']):02X}, 0x{state_mask(d, c['states']):02X}, "
-                    f"{goto}, {fa}, {len(c['args'])}, {fr}, {len(c.get('reply', []))}, {sets}}},")
+                    f"{goto}, {fa}, {len(c['args'])}, {fr}, {len(c.get('reply', []))}, {sets}, "
+                    f"Auth::{AUTH[c.get('auth', 'session')]}}},")
     w("inline constexpr ArgSpec kArgs[] = {")
     o.extend(args or ['    {"", {}, ""},'])
     w("};")
@@ -270,7 +276,9 @@ def gen_ground(d, h):
 
 def fmt_range(t, lo, hi):
     if t == "tle":
-        return "2 x 69 chars, checksums"
+        return "138 bytes (2 x 69 chars, checksums)"
+    if t == "key":
+        return "32 bytes"
     return f"{lo} .. {hi}"
 
 
@@ -291,23 +299,30 @@ def gen_doc(d, h):
     w("(`json.dumps(sort_keys=True, separators=(',', ':'))`). Nodes report it in CMP ident")
     w("(code 0x41, last 4 bytes); `./adcs ground ident` warns when it differs from the tool's.")
     w("")
-    w("This is the issue E test dictionary: the mechanism, the standard services and a few")
-    w("Table H.1/H.2 entries (seed 001 App. H). Issue F fills in the rest.")
+    w("Contents: every telecommand of seed 001 Table H.1 (ADCS_ON/OFF/SET_DEFAULT go to the EPS),")
+    w("the Table H.2 parameters, the housekeeping telemetry and the buffers. The flight dispatcher")
+    w("(`modes/tc_dispatch.hpp`) decodes, authenticates and state-checks every request against")
+    w("these tables; the rules it adds are in the notes after the tables.")
     w("")
     w("## Ports and wire formats (all integers big-endian, f32 as IEEE-754 bits)")
     w("")
     w("| port | service | request | reply |")
     w("|---|---|---|---|")
     p = d["ports"]
-    w(f"| {p['telecommand']} | telecommand | `[cmd id][args...]` | `[cmd id][reason][arg index][reply fields...]` (fields only if reason = 0) |")
-    w(f"| {p['parameter']} | parameter | get `[1][param id]`, set `[2][param id][value]` | `[op][param id][reason][value]` (current value) |")
+    w(f"| {p['telecommand']} | telecommand | `[cmd id][args...][auth trailer]` (no trailer if auth = open) | `[cmd id][reason][detail][reply fields...]` if reason = 0, else `[cmd id][reason][detail][reason text]` |")
+    w(f"| {p['parameter']} | parameter | get `[1][param id]`, set `[2][param id][value][auth trailer]` | `[op][param id][reason][value]` (current value) if reason = 0, else `[op][param id][reason][reason text]` |")
     w(f"| {p['telemetry']} | telemetry | `[1]` | `[1][telemetry fields in table order]` |")
     w(f"| {p['dump']} | buffer dump | `[buffer id][first row u16]` | `[buffer id][reason][first row u16][rows stored u16][n u8][n rows]` |")
     w("")
     w("Reasons: 0 ok, 1 unknown command, 2 wrong node, 3 bad length, 4 out of range, 5 not accepted")
     w("in the current state, 6 bad format (TLE checksum/characters), 7 unknown parameter, 8 read-only,")
-    w("9 bad request, 10 unknown buffer. Standard CSP services (ping 1, ps 2, memfree 3, reboot 4,")
-    w("buf_free 5, uptime 6, CMP ident 0) are described in [CSP.md](CSP.md).")
+    w("9 bad request, 10 unknown buffer, 11 not authenticated (detail = modes::AuthResult), 12 refused")
+    w("by a guard (detail = modes::Reject: rate above threshold, rate unknown, actuators prohibited,")
+    w("busy, ...), 13 failed on board (storage write, TLE parse). `detail` is the argument index for")
+    w("4 and 6. The reason text (ASCII, at most 96 bytes) names the state or the allowed range, e.g.")
+    w("`state IDLE; accepted in: DETUMBLE` or `duration = 7000 outside [0, 6000] s`.")
+    w("Standard CSP services (ping 1, ps 2, memfree 3, reboot 4, buf_free 5, uptime 6, CMP ident 0)")
+    w("are described in [CSP.md](CSP.md); on the ADCS nodes reboot/shutdown also need the trailer.")
     w("")
     w("## Nodes")
     w("")
@@ -320,8 +335,8 @@ def gen_doc(d, h):
     w("")
     w("## Telecommands")
     w("")
-    w("| id | name | nodes | accepted in | arguments | effect | seed |")
-    w("|---|---|---|---|---|---|---|")
+    w("| id | name | nodes | accepted in | auth | arguments | effect | seed |")
+    w("|---|---|---|---|---|---|---|---|")
     for c in d["commands"]:
         args = "<br>".join(f"`{a['name']}` {a['type']} {fmt_range(a['type'], a.get('min'), a.get('max'))} [{a.get('unit', '-')}]" for a in c["args"]) or "-"
         eff = c["help"]
@@ -329,7 +344,7 @@ def gen_doc(d, h):
             eff += f" -> {c['goto']}"
         if c.get("reply"):
             eff += " Reply: " + ", ".join(f"`{r['name']}` {r['type']}" for r in c["reply"]) + "."
-        w(f"| {c['id']} | {c['name']} | {', '.join(c['nodes'])} | {', '.join(c['states'])} | {args} | {eff} | {c.get('seed', '-')} |")
+        w(f"| {c['id']} | {c['name']} | {', '.join(c['nodes'])} | {', '.join(c['states'])} | {c.get('auth', 'session')} | {args} | {eff} | {c.get('seed', '-')} |")
     w("")
     w("## Parameters")
     w("")
@@ -352,6 +367,9 @@ def gen_doc(d, h):
     w("|---|---|---|---|---|")
     for b in d["buffers"]:
         w(f"| {b['id']} | {b['name']} | {b['rows']} | {', '.join(b['columns'])} | {b['help']} |")
+    if os.path.exists(NOTES):
+        w("")
+        o.append(open(NOTES, encoding="utf-8").read().rstrip("\n"))
     return "\n".join(o) + "\n"
 
 

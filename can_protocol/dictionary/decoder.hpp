@@ -1,6 +1,7 @@
 // Decoder and encoder for dictionary-driven telecommands and parameters (flight code,
 // header-only: no heap, bounded loops). The ground tool runs the same decoder on what it is
 // about to send, so a range/type error is reported before anything goes on the bus.
+// Integer only (ADCS1 is float-free): f32 ranges are compared on the IEEE-754 bit patterns.
 // Wire formats: docs/DICTIONARY.md. Tables: dictionary_gen.hpp (generated).
 #pragma once
 #include <cstddef>
@@ -25,6 +26,9 @@ enum class Reason : std::uint8_t {
   ReadOnly = 8,
   BadRequest = 9,
   UnknownBuffer = 10,
+  NotAuthenticated = 11,  //!< detail: modes::AuthResult
+  Refused = 12,           //!< a guard refused it; detail: modes::Reject
+  Failed = 13,            //!< the board could not carry it out (storage, TLE parse)
 };
 
 constexpr const char* to_string(Reason r) {
@@ -40,18 +44,21 @@ constexpr const char* to_string(Reason r) {
     case Reason::ReadOnly: return "parameter is read-only";
     case Reason::BadRequest: return "bad request";
     case Reason::UnknownBuffer: return "unknown buffer";
+    case Reason::NotAuthenticated: return "not authenticated";
+    case Reason::Refused: return "refused by a guard";
+    case Reason::Failed: return "failed on board";
   }
   return "unknown reason";
 }
 
-inline constexpr std::size_t kMaxArgs = 4;
+inline constexpr std::size_t kMaxArgs = 6;
 inline constexpr std::uint8_t kAnyState = 0xFF;  //!< decode_command: skip the state check
 inline constexpr std::uint8_t kAnyNode = 0xFF;   //!< decode_command: skip the node check
 inline constexpr std::uint8_t kParamGet = 1;
 inline constexpr std::uint8_t kParamSet = 2;
 inline constexpr std::uint8_t kTelemetryRequest = 1;
 
-/// One decoded value. Integers in i, f32 in f, tle points into the request (2 x 69 chars).
+/// One decoded value. Integers in i, f32 in f, tle/key point into the request.
 struct Value {
   ValueType type = ValueType::U8;
   std::int64_t i = 0;
@@ -118,7 +125,8 @@ inline void store_be(std::uint8_t* p, std::uint32_t v, std::size_t n) {
 inline Value load_value(ValueType t, const std::uint8_t* p) {
   Value v;
   v.type = t;
-  const std::uint32_t raw = t == ValueType::Tle ? 0u : load_be(p, wire_size(t));
+  const bool blob = t == ValueType::Tle || t == ValueType::Key;
+  const std::uint32_t raw = blob ? 0u : load_be(p, wire_size(t));
   switch (t) {
     case ValueType::U8:
     case ValueType::U16:
@@ -128,15 +136,16 @@ inline Value load_value(ValueType t, const std::uint8_t* p) {
     case ValueType::I16: v.i = static_cast<std::int64_t>(raw & 0xFFFFu) - ((raw & 0x8000u) != 0u ? 0x10000 : 0); break;
     case ValueType::I32: v.i = static_cast<std::int32_t>(raw); break;
     case ValueType::F32: std::memcpy(&v.f, &raw, sizeof raw); break;
-    case ValueType::Tle: v.bytes = p; break;
+    case ValueType::Tle:
+    case ValueType::Key: v.bytes = p; break;
   }
   return v;
 }
 
-/// Write v as type t; returns the bytes written (tle: copies 138 bytes from v.bytes).
+/// Write v as type t; returns the bytes written (tle/key: copies them from v.bytes).
 inline std::size_t store_value(ValueType t, const Value& v, std::uint8_t* p) {
   const std::size_t n = wire_size(t);
-  if (t == ValueType::Tle) {
+  if (t == ValueType::Tle || t == ValueType::Key) {
     if (v.bytes != nullptr) {
       std::memcpy(p, v.bytes, n);
     }
@@ -167,11 +176,31 @@ inline bool tle_line_ok(const std::uint8_t* line, char line_no) {
   return last >= '0' && last <= '9' && static_cast<unsigned>(last - '0') == sum % 10u;
 }
 
+/// IEEE-754 single bits -> an integer with the same order (-0 = +0); false for NaN.
+/// Integer only, so the f32 range check needs no floating-point unit or soft-float routine.
+inline bool f32_order(float f, std::int64_t& key) {
+  std::uint32_t b = 0;
+  std::memcpy(&b, &f, sizeof b);
+  const std::uint32_t mag = b & 0x7FFFFFFFu;
+  if (mag > 0x7F800000u) {
+    return false;
+  }
+  key = (b & 0x80000000u) != 0u ? -static_cast<std::int64_t>(mag) : static_cast<std::int64_t>(mag);
+  return true;
+}
+
+inline bool f32_in_range(float x, float lo, float hi) {
+  std::int64_t kx = 0, klo = 0, khi = 0;
+  return f32_order(x, kx) && f32_order(lo, klo) && f32_order(hi, khi) && kx >= klo && kx <= khi;
+}
+
 /// Type-specific validity: range for numbers, line format and checksums for tle.
 inline Reason check_value(const Range& r, const Value& v) {
   switch (r.type) {
     case ValueType::F32:
-      return (v.f >= r.fmin && v.f <= r.fmax) ? Reason::Ok : Reason::OutOfRange;  // NaN fails
+      return f32_in_range(v.f, r.fmin, r.fmax) ? Reason::Ok : Reason::OutOfRange;  // NaN fails
+    case ValueType::Key:
+      return v.bytes != nullptr ? Reason::Ok : Reason::BadFormat;
     case ValueType::Tle:
       return (v.bytes != nullptr && tle_line_ok(v.bytes, '1') &&
               tle_line_ok(v.bytes + kTleLineLen, '2'))

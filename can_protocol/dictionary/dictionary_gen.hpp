@@ -10,7 +10,7 @@
 namespace adcs::dict {
 
 /// CRC-32 (zlib) of the canonical JSON of dictionary/adcs.json; CMP ident reports it.
-inline constexpr std::uint32_t kDictionaryHash = 0x17FCBA9Fu;
+inline constexpr std::uint32_t kDictionaryHash = 0xAEA22F9Bu;
 
 inline constexpr std::uint8_t kTelecommandPort = 10;
 inline constexpr std::uint8_t kParameterPort = 11;
@@ -31,15 +31,17 @@ inline constexpr NodeSpec kNodes[] = {
 };
 
 namespace state {
-inline constexpr std::uint8_t kIdle = 0;
-inline constexpr std::uint8_t kStandby = 1;
-inline constexpr std::uint8_t kDetumble = 2;
-inline constexpr std::uint8_t kTest = 3;
-inline constexpr std::uint8_t kPointing = 4;
+inline constexpr std::uint8_t kOff = 0;
+inline constexpr std::uint8_t kIdle = 1;
+inline constexpr std::uint8_t kDiagnostics = 2;
+inline constexpr std::uint8_t kStandby = 3;
+inline constexpr std::uint8_t kTest = 4;
+inline constexpr std::uint8_t kDetumble = 5;
+inline constexpr std::uint8_t kPointing = 6;
 }  // namespace state
-inline constexpr std::size_t kNumStates = 5;
-inline constexpr const char* kStateNames[kNumStates] = {"IDLE", "STANDBY", "DETUMBLE", "TEST", "POINTING"};
-inline constexpr std::uint8_t kInitialState = 1;
+inline constexpr std::size_t kNumStates = 7;
+inline constexpr const char* kStateNames[kNumStates] = {"OFF", "IDLE", "DIAGNOSTICS", "STANDBY", "TEST", "DETUMBLE", "POINTING"};
+inline constexpr std::uint8_t kInitialState = 0;
 
 namespace cmd {
 inline constexpr std::uint8_t kIdle = 1;
@@ -52,8 +54,19 @@ inline constexpr std::uint8_t kSample = 7;
 inline constexpr std::uint8_t kUseMagnetorquerSet = 8;
 inline constexpr std::uint8_t kEnDriver = 9;
 inline constexpr std::uint8_t kDisDriver = 10;
+inline constexpr std::uint8_t kPointRef = 11;
+inline constexpr std::uint8_t kTestSeq = 12;
+inline constexpr std::uint8_t kSetOmegaHys1 = 13;
+inline constexpr std::uint8_t kSetOmegaHys2 = 14;
+inline constexpr std::uint8_t kSetOmegaHys3 = 15;
+inline constexpr std::uint8_t kSetDetumble = 16;
+inline constexpr std::uint8_t kSetAttitudeRef5 = 17;
+inline constexpr std::uint8_t kSetAttitudeRef6 = 18;
+inline constexpr std::uint8_t kRunDiagnostics = 19;
 inline constexpr std::uint8_t kTimeSync = 20;
 inline constexpr std::uint8_t kTleUpload = 21;
+inline constexpr std::uint8_t kClearProhibition = 22;
+inline constexpr std::uint8_t kRekey = 23;
 inline constexpr std::uint8_t kTestEcho = 60;
 }  // namespace cmd
 namespace param {
@@ -61,6 +74,12 @@ inline constexpr std::uint8_t kDefaultAdcs = 1;
 inline constexpr std::uint8_t kDiagnostics = 2;
 inline constexpr std::uint8_t kMagnetorquerSet = 3;
 inline constexpr std::uint8_t kDriversEnabled = 4;
+inline constexpr std::uint8_t kOmegaHys1 = 5;
+inline constexpr std::uint8_t kOmegaHys2 = 6;
+inline constexpr std::uint8_t kOmegaHys3 = 7;
+inline constexpr std::uint8_t kDetumbleGain = 8;
+inline constexpr std::uint8_t kPointRef = 9;
+inline constexpr std::uint8_t kStartDelayS = 10;
 inline constexpr std::uint8_t kTestGain = 60;
 inline constexpr std::uint8_t kFirmwareVersion = 61;
 }  // namespace param
@@ -77,6 +96,12 @@ inline constexpr std::uint8_t kDrops = 9;
 inline constexpr std::uint8_t kCommandsAccepted = 10;
 inline constexpr std::uint8_t kCommandsRejected = 11;
 inline constexpr std::uint8_t kTleEpochDayX1e3 = 12;
+inline constexpr std::uint8_t kAuthRefused = 13;
+inline constexpr std::uint8_t kAuthLast = 14;
+inline constexpr std::uint8_t kKeyId = 15;
+inline constexpr std::uint8_t kAuthSeq = 16;
+inline constexpr std::uint8_t kBootCount = 17;
+inline constexpr std::uint8_t kResetCause = 18;
 }  // namespace tlm
 namespace buffer {
 inline constexpr std::uint8_t kHousekeeping = 1;
@@ -88,9 +113,31 @@ inline constexpr ArgSpec kArgs[] = {
     {"set", {ValueType::U8, 1LL, 2LL, 0.0F, 0.0F}, "-"},
     {"driver", {ValueType::U8, 1LL, 9LL, 0.0F, 0.0F}, "-"},
     {"driver", {ValueType::U8, 1LL, 9LL, 0.0F, 0.0F}, "-"},
+    {"ref", {ValueType::U8, 1LL, 6LL, 0.0F, 0.0F}, "-"},
+    {"step", {ValueType::U8, 0LL, 7LL, 0.0F, 0.0F}, "-"},
+    {"m_x", {ValueType::I8, -127LL, 127LL, 0.0F, 0.0F}, "-"},
+    {"m_y", {ValueType::I8, -127LL, 127LL, 0.0F, 0.0F}, "-"},
+    {"m_z", {ValueType::I8, -127LL, 127LL, 0.0F, 0.0F}, "-"},
+    {"duration", {ValueType::U8, 0LL, 255LL, 0.0F, 0.0F}, "s"},
+    {"omega", {ValueType::I32, 50LL, 5000LL, 0.0F, 0.0F}, "mdeg/s"},
+    {"omega", {ValueType::I32, 100LL, 20000LL, 0.0F, 0.0F}, "mdeg/s"},
+    {"omega", {ValueType::I32, 100LL, 720000LL, 0.0F, 0.0F}, "mdeg/s"},
+    {"gain", {ValueType::I32, 0LL, 16777216LL, 0.0F, 0.0F}, "Q8.24 A m2/(uT/s)"},
+    {"q0", {ValueType::I16, -32767LL, 32767LL, 0.0F, 0.0F}, "Q15"},
+    {"q1", {ValueType::I16, -32767LL, 32767LL, 0.0F, 0.0F}, "Q15"},
+    {"q2", {ValueType::I16, -32767LL, 32767LL, 0.0F, 0.0F}, "Q15"},
+    {"q3", {ValueType::I16, -32767LL, 32767LL, 0.0F, 0.0F}, "Q15"},
+    {"q0", {ValueType::I16, -32767LL, 32767LL, 0.0F, 0.0F}, "Q15"},
+    {"q1", {ValueType::I16, -32767LL, 32767LL, 0.0F, 0.0F}, "Q15"},
+    {"q2", {ValueType::I16, -32767LL, 32767LL, 0.0F, 0.0F}, "Q15"},
+    {"q3", {ValueType::I16, -32767LL, 32767LL, 0.0F, 0.0F}, "Q15"},
     {"unix_s", {ValueType::U32, 946684800LL, 4102444800LL, 0.0F, 0.0F}, "s"},
     {"ms", {ValueType::U16, 0LL, 999LL, 0.0F, 0.0F}, "ms"},
     {"tle", {ValueType::Tle, 0, 0, 0.0F, 0.0F}, "-"},
+    {"key_id", {ValueType::U8, 1LL, 254LL, 0.0F, 0.0F}, "-"},
+    {"floor_hi", {ValueType::U32, 0LL, 4294967295LL, 0.0F, 0.0F}, "-"},
+    {"floor_lo", {ValueType::U32, 0LL, 4294967295LL, 0.0F, 0.0F}, "-"},
+    {"wrapped_key", {ValueType::Key, 0, 0, 0.0F, 0.0F}, "-"},
     {"a", {ValueType::I16, -1000LL, 1000LL, 0.0F, 0.0F}, "-"},
     {"x", {ValueType::F32, 0, 0, -1.5F, 1.5F}, "-"},
 };
@@ -103,19 +150,30 @@ inline constexpr FieldSpec kReplyFields[] = {
     {"x", 1, ValueType::F32, "-"},
 };
 inline constexpr CommandSpec kCommands[] = {
-    {"IDLE", 1, 0x03, 0x02, 0, 0, 0, 0, 0, -1},
-    {"DETUMBLE", 2, 0x03, 0x13, 2, 0, 0, 0, 0, -1},
-    {"STANDBY", 3, 0x03, 0x1D, 1, 0, 0, 0, 0, -1},
-    {"TEST", 4, 0x03, 0x02, 3, 0, 0, 0, 0, -1},
-    {"POINTING", 5, 0x02, 0x04, 4, 0, 0, 0, 0, -1},
-    {"SET_DIAGNOSTICS", 6, 0x03, 0x03, -1, 0, 1, 0, 0, 2},
-    {"SAMPLE", 7, 0x03, 0x1F, -1, 1, 1, 0, 0, -1},
-    {"USE_MAGNETORQUER_SET", 8, 0x03, 0x03, -1, 2, 1, 0, 0, 3},
-    {"EN_DRIVER", 9, 0x03, 0x1F, -1, 3, 1, 0, 0, -1},
-    {"DIS_DRIVER", 10, 0x03, 0x1F, -1, 4, 1, 0, 0, -1},
-    {"TIME_SYNC", 20, 0x03, 0x1F, -1, 5, 2, 0, 2, -1},
-    {"TLE_UPLOAD", 21, 0x02, 0x1F, -1, 7, 1, 2, 2, -1},
-    {"TEST_ECHO", 60, 0x03, 0x1F, -1, 8, 2, 4, 2, -1},
+    {"IDLE", 1, 0x03, 0x08, 1, 0, 0, 0, 0, -1, Auth::Session},
+    {"DETUMBLE", 2, 0x03, 0x4A, 5, 0, 0, 0, 0, -1, Auth::Session},
+    {"STANDBY", 3, 0x03, 0x72, 3, 0, 0, 0, 0, -1, Auth::Session},
+    {"TEST", 4, 0x03, 0x08, 4, 0, 0, 0, 0, -1, Auth::Session},
+    {"POINTING", 5, 0x02, 0x20, 6, 0, 0, 0, 0, -1, Auth::Session},
+    {"SET_DIAGNOSTICS", 6, 0x03, 0x0A, -1, 0, 1, 0, 0, 2, Auth::Session},
+    {"SAMPLE", 7, 0x03, 0x7E, -1, 1, 1, 0, 0, -1, Auth::Session},
+    {"USE_MAGNETORQUER_SET", 8, 0x03, 0x0A, -1, 2, 1, 0, 0, 3, Auth::Session},
+    {"EN_DRIVER", 9, 0x03, 0x7A, -1, 3, 1, 0, 0, -1, Auth::Session},
+    {"DIS_DRIVER", 10, 0x03, 0x7A, -1, 4, 1, 0, 0, -1, Auth::Session},
+    {"POINT_REF", 11, 0x02, 0x7E, -1, 5, 1, 0, 0, 9, Auth::Session},
+    {"TEST_SEQ", 12, 0x03, 0x0A, -1, 6, 5, 0, 0, -1, Auth::Session},
+    {"SET_OMEGA_HYS1", 13, 0x03, 0x2A, -1, 11, 1, 0, 0, 5, Auth::Session},
+    {"SET_OMEGA_HYS2", 14, 0x03, 0x2A, -1, 12, 1, 0, 0, 6, Auth::Session},
+    {"SET_OMEGA_HYS3", 15, 0x03, 0x2A, -1, 13, 1, 0, 0, 7, Auth::Session},
+    {"SET_DETUMBLE", 16, 0x03, 0x0A, -1, 14, 1, 0, 0, 8, Auth::Session},
+    {"SET_ATTITUDE_REF_5", 17, 0x02, 0x3A, -1, 15, 4, 0, 0, -1, Auth::Session},
+    {"SET_ATTITUDE_REF_6", 18, 0x02, 0x3A, -1, 19, 4, 0, 0, -1, Auth::Session},
+    {"RUN_DIAGNOSTICS", 19, 0x03, 0x7A, 2, 23, 0, 0, 0, -1, Auth::Session},
+    {"TIME_SYNC", 20, 0x03, 0x7E, -1, 23, 2, 0, 2, -1, Auth::Session},
+    {"TLE_UPLOAD", 21, 0x02, 0x7E, -1, 25, 1, 2, 2, -1, Auth::Session},
+    {"CLEAR_PROHIBITION", 22, 0x03, 0x7A, -1, 26, 0, 4, 0, -1, Auth::Session},
+    {"REKEY", 23, 0x03, 0x7E, -1, 26, 4, 4, 0, -1, Auth::Root},
+    {"TEST_ECHO", 60, 0x03, 0x7E, -1, 30, 2, 4, 2, -1, Auth::Open},
 };
 
 inline constexpr ParamSpec kParams[] = {
@@ -123,6 +181,12 @@ inline constexpr ParamSpec kParams[] = {
     {"diagnostics", 2, {ValueType::U8, 0LL, 1LL, 0.0F, 0.0F}, 0x03, true, 1LL, 0.0F, "-"},
     {"magnetorquer_set", 3, {ValueType::U8, 1LL, 2LL, 0.0F, 0.0F}, 0x03, true, 1LL, 0.0F, "-"},
     {"drivers_enabled", 4, {ValueType::U16, 0LL, 511LL, 0.0F, 0.0F}, 0x03, true, 7LL, 0.0F, "bitmask"},
+    {"omega_hys1", 5, {ValueType::I32, 50LL, 5000LL, 0.0F, 0.0F}, 0x03, true, 300LL, 0.0F, "mdeg/s"},
+    {"omega_hys2", 6, {ValueType::I32, 100LL, 20000LL, 0.0F, 0.0F}, 0x03, true, 1000LL, 0.0F, "mdeg/s"},
+    {"omega_hys3", 7, {ValueType::I32, 100LL, 720000LL, 0.0F, 0.0F}, 0x03, true, 2000LL, 0.0F, "mdeg/s"},
+    {"detumble_gain", 8, {ValueType::I32, 0LL, 16777216LL, 0.0F, 0.0F}, 0x03, true, 0LL, 0.0F, "Q8.24 A m2/(uT/s)"},
+    {"point_ref", 9, {ValueType::U8, 1LL, 6LL, 0.0F, 0.0F}, 0x02, true, 3LL, 0.0F, "-"},
+    {"start_delay_s", 10, {ValueType::U16, 1800LL, 2700LL, 0.0F, 0.0F}, 0x03, true, 2100LL, 0.0F, "s"},
     {"test_gain", 60, {ValueType::F32, 0, 0, 0.0F, 10.0F}, 0x03, true, 0LL, 0.5F, "-"},
     {"firmware_version", 61, {ValueType::U32, 0LL, 4294967295LL, 0.0F, 0.0F}, 0x03, false, 0LL, 0.0F, "-"},
 };
@@ -141,6 +205,12 @@ inline constexpr FieldSpec kTelemetry[] = {
     {"commands_accepted", 10, ValueType::U32, "-"},
     {"commands_rejected", 11, ValueType::U32, "-"},
     {"tle_epoch_day_x1e3", 12, ValueType::U32, "-"},
+    {"auth_refused", 13, ValueType::U32, "-"},
+    {"auth_last", 14, ValueType::U8, "enum"},
+    {"key_id", 15, ValueType::U8, "-"},
+    {"auth_seq", 16, ValueType::U32, "-"},
+    {"boot_count", 17, ValueType::U16, "-"},
+    {"reset_cause", 18, ValueType::U8, "enum"},
 };
 inline constexpr std::uint8_t kBufferColumns[] = {0, 1, 3, 5};
 inline constexpr BufferSpec kBuffers[] = {

@@ -1,15 +1,24 @@
 // Types of the generated dictionary tables (dictionary_gen.hpp, from dictionary/adcs.json by
 // scripts/gen_dictionary.py). Flight code: constexpr data only, no heap. Wire encoding of
-// every value: big-endian, f32 as its IEEE-754 bit pattern, tle as two 69-character lines.
+// every value: big-endian, f32 as its IEEE-754 bit pattern, tle as two 69-character lines,
+// key as 32 raw bytes.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 
 namespace adcs::dict {
 
-enum class ValueType : std::uint8_t { U8, U16, U32, I8, I16, I32, F32, Tle };
+enum class ValueType : std::uint8_t { U8, U16, U32, I8, I16, I32, F32, Tle, Key };
 
 inline constexpr std::size_t kTleLineLen = 69;  //!< characters per TLE line (NORAD format)
+inline constexpr std::size_t kKeyLen = 32;      //!< bytes of a key value (wrapped session key)
+
+/// How a telecommand is authenticated (modes/tc_auth.hpp trailer).
+enum class Auth : std::uint8_t {
+  Session,  //!< mutating: session-key trailer required
+  Open,     //!< read-only: no trailer
+  Root,     //!< re-key: root-key trailer (key id 0xFF)
+};
 
 /// Bytes a value of type t occupies on the wire.
 constexpr std::size_t wire_size(ValueType t) {
@@ -22,6 +31,7 @@ constexpr std::size_t wire_size(ValueType t) {
     case ValueType::I32:
     case ValueType::F32: return 4;
     case ValueType::Tle: return 2 * kTleLineLen;
+    case ValueType::Key: return kKeyLen;
   }
   return 0;
 }
@@ -36,6 +46,7 @@ constexpr const char* to_string(ValueType t) {
     case ValueType::I32: return "i32";
     case ValueType::F32: return "f32";
     case ValueType::Tle: return "tle";
+    case ValueType::Key: return "key";
   }
   return "?";
 }
@@ -79,6 +90,7 @@ struct CommandSpec {
   std::uint8_t first_reply;   //!< index into kReplyFields
   std::uint8_t n_reply;
   std::int16_t sets_param;    //!< parameter id the command writes (arg 0), -1: none
+  Auth auth;                  //!< authentication the command needs
 };
 
 struct ParamSpec {
