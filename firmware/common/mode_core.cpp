@@ -79,7 +79,7 @@ Status ModeCore::init(TimeUs now_us) {
   machine_.power_on(ms(now_us), reset_cause_, boot);
   last_mode_ = modes::Mode::Off;
   drain(ms(now_us));
-  persist();
+  write_persist();
   init_status_ = s;
   return s;
 }
@@ -139,7 +139,7 @@ void ModeCore::step(TimeUs now_us, bool detumble_done, modes::RateInput rate) {
   machine_.step(in);
   maybe_retry(t);
   drain(t);
-  persist();
+  write_persist();
 }
 
 void ModeCore::maybe_retry(std::uint64_t t_ms) {
@@ -202,7 +202,7 @@ void ModeCore::drain(std::uint64_t t_ms) {
   while (store_.events().pop(se)) ++counters_.store_events;
 }
 
-void ModeCore::persist() {
+void ModeCore::write_persist() {
   if (!machine_.persist_due()) return;
   std::uint8_t b[modes::kBootSize];
   modes::encode(machine_.persist(), b);
@@ -223,7 +223,7 @@ modes::CommandResult ModeCore::request(TimeUs now_us, modes::Mode target) {
   const modes::CommandResult r = machine_.request(ms(now_us), target);
   if (r.accepted) retries_ = 0;
   drain(ms(now_us));
-  persist();
+  write_persist();
   return r;
 }
 

@@ -143,7 +143,7 @@ class ModeCore {
   modes::SupervisorConfig supervisor_config() const;
   modes::DiagResult diagnostics_verdict();
   void drain(std::uint64_t t_ms);
-  void persist();
+  void write_persist();
   void maybe_retry(std::uint64_t t_ms);
 
   modes::Board board_;
