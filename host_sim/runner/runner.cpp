@@ -234,11 +234,13 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     LogRow row;
     if (log_now) row = truth_row(t, x, es, tau_dist);
 
-    const math::Vec3d omega0 = x.omega_BN_B;
+    const math::Vec3d omega0 = x.omega_BN_B;  // truth at t, before the period
+    const math::Vec3d b0_B = math::rotate(x.q_BN, es.env.b_N);
     math::Vec3d m_avg;
     double p_avg = 0.0;
     stepper.run(k, x, es, tau_dist, tot, m_avg, p_avg);
-    detumble.update(t, dt, omega0, p_avg, nodes.empty() || std::strcmp(nodes.front()->mode(), "detumble") == 0);
+    detumble.update(t, dt, omega0, b0_B, p_avg,
+                    nodes.empty() || std::strcmp(nodes.front()->mode(), "detumble") == 0);
     if (!nodes.empty() && !nodes.front()->telemetry().detumbled) tot.fw_settled_s = t + dt;
 
     if (log_now) {
