@@ -7,3 +7,6 @@ adcs_flight_library(adcs_drivers
   hbridge/hbridge.cpp
 )
 target_link_libraries(adcs_drivers PUBLIC adcs_common adcs_hal)
+# ADCS2-only float drivers (issue G): analog gyros and the side-panel sun sensors on the ADC.
+adcs_flight_library(adcs_drivers_float gyro/analog_gyro.cpp sunsensor/sun_panels.cpp)
+target_link_libraries(adcs_drivers_float PUBLIC adcs_common adcs_hal)

@@ -1,0 +1,181 @@
+#include "firmware/adcs2/estimation_task.hpp"
+
+#include <cmath>
+
+#include "estimation/attitude/ukf_tuning.hpp"
+#include "estimation/attitude/wahba.hpp"
+#include "estimation/frames/ecef.hpp"
+#include "estimation/sun/eclipse.hpp"
+#include "estimation/sun/sun.hpp"
+#include "estimation/sunsensor/albedo_pipeline.hpp"
+#include "estimation/time/gmst.hpp"
+
+namespace adcs::fw {
+namespace {
+
+est::JulianDate add_us(const est::JulianDate& jd, std::int64_t dt_us) {
+  const std::int64_t day_us = 86400LL * 1000000LL;
+  const std::int64_t whole = dt_us / day_us;
+  const double rem = double(dt_us - whole * day_us) / double(day_us);
+  return est::normalized(est::JulianDate{jd.day + double(whole), jd.frac + rem});
+}
+
+/// Decimal year for the IGRF date (Julian years from J2000; < 1 day off, irrelevant for SV).
+float decimal_year(const est::JulianDate& jd) {
+  return float(2000.0 + ((jd.day - est::kJdJ2000) + jd.frac) / 365.25);
+}
+
+}  // namespace
+
+Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
+  configured_ = false;
+  tm_ = EstimationTelemetry{};
+  out_ = Stamped<AttitudeEstimate>{};
+  if (cfg.tle_line1 == nullptr || cfg.tle_line2 == nullptr) return Status::InvalidArgument;
+  est::Tle tle;
+  if (!est::parse_tle(cfg.tle_line1, cfg.tle_line2, tle).ok()) return Status::InvalidArgument;
+  if (sgp4_.init(tle) != est::Sgp4Error::None) return Status::InvalidArgument;
+  est::UkfConfig<float> uc = est::ukf_config_tuned<float>(cfg.gyro_samples_per_step, cfg.magnet_B, cfg.gyro_propagation);
+  uc.inertia_C = cfg.inertia_B;
+  for (int i = 0; i < 3; ++i) uc.r_diag[i] = cfg.sun_sigma_rad * cfg.sun_sigma_rad;
+  const Status s = ukf_.configure(uc);
+  if (!ok(s)) return s;
+  cfg_ = cfg;
+  cfg_.tle_line1 = nullptr;  // not kept: the caller's buffers
+  cfg_.tle_line2 = nullptr;
+  gyro_ = drivers::AnalogGyro(adc, cfg.gyro);
+  sun_panels_ = drivers::SunPanels(adc, cfg.sun);
+  igrf_day_ = -1.0;
+  gyro_sum_.setZero();
+  gyro_n_ = 0;
+  configured_ = true;
+  tm_.state = EstState::WaitingInit;
+  return Status::Ok;
+}
+
+void EstimationTask::sample_gyro(TimeUs now_us) {
+  if (!configured_) return;
+  const Stamped<drivers::GyroSample> g = gyro_.read(now_us, NAN);  // no gyro thermometer modelled
+  if (!g.valid) {
+    ++tm_.gyro_invalid;
+    return;
+  }
+  gyro_sum_ += g.value.omega_B;
+  ++gyro_n_;
+  ++tm_.gyro_samples;
+}
+
+bool EstimationTask::models(TimeUs now_us) {
+  const est::JulianDate utc = add_us(cfg_.utc_at_t0, std::int64_t(now_us) - std::int64_t(cfg_.t0_us));
+  math::Vec3d r_km, v_km_s;
+  const est::Sgp4Error e = sgp4_.propagate_jd(utc.day, utc.frac, r_km, v_km_s);
+  tm_.sgp4_error = std::uint8_t(e);
+  if (e != est::Sgp4Error::None) return false;
+  if (utc.day != igrf_day_) {
+    if (!ok(igrf_.set_date(decimal_year(utc)))) return false;
+    igrf_day_ = utc.day;
+  }
+  const double gmst = est::gmst82_rad(utc);  // UT1 ≈ UTC (|DUT1| < 0.9 s: 0.004° of Earth rotation)
+  const math::Mat3f dcm_EN = est::dcm_EN<float>(float(gmst));
+  r_N_km_ = r_km.cast<float>();
+  const math::Vec3f r_N_m = (r_km * 1000.0).cast<float>();
+  const Result<math::Vec3f> b_E = igrf_.field_ecef_nT(dcm_EN * r_N_m);
+  if (!b_E.ok()) return false;
+  b_N_nT_ = dcm_EN.transpose() * b_E.value();
+  const est::JulianDate tt = add_us(utc, (std::int64_t(cfg_.tai_minus_utc_s) * 1000000LL) + 32184000LL);
+  const est::SunVector sv = est::sun_N(tt);
+  sun_N_ = sv.sHat.cast<float>();
+  const auto il = est::illumination_conical<double>(r_km, sv.sHat * sv.dist_km);
+  eclipse_ = !il.ok() || il.value().fraction < 0.95;  // penumbra too: no sun vector (dimmed faces under the cut)
+  tm_.eclipse = eclipse_;
+  return true;
+}
+
+void EstimationTask::measure_sun(TimeUs now_us) {
+  sun_.valid = false;
+  sun_.t_us = now_us;
+  const Stamped<drivers::SunPanelsSample> p = sun_panels_.read(now_us);
+  if (!p.valid) {
+    tm_.sun_flag = std::uint8_t(est::sun::SunFlag::Saturated);
+    return;
+  }
+  est::sun::ChannelCal cal[est::sun::kFaces];
+  float t_C[est::sun::kFaces];
+  for (int f = 0; f < est::sun::kFaces; ++f) {
+    cal[f] = cfg_.photodiode_cal;
+    t_C[f] = std::isfinite(p.value.t_C[f]) ? p.value.t_C[f] : cfg_.photodiode_cal.t_ref_C;
+  }
+  float c[est::sun::kFaces];
+  (void)est::sun::normalise_faces(cal, p.value.i_A, t_C, est::sun::TempModel::Proportional, c);
+  if (cfg_.albedo_compensation && ukf_.initialised() && out_.valid) {
+    // Onboard Earth-albedo compensation (estimation/sunsensor/albedo_pipeline.hpp) with the
+    // present attitude estimate: predict, subtract, solve, re-align, once.
+    est::sun::AlbedoInputs ai;
+    ai.r_N_km = r_N_km_;
+    ai.sHat_N = sun_N_;
+    ai.q_BN = out_.value.q_BN;
+    sun_ = est::sun::stamp(est::sun::sun_six_compensated(cfg_.six_face, est::sun::SixFaceAlgo::ThreeLargest,
+                                                         cfg_.albedo, c, ai, 1), now_us);
+  } else {
+    sun_ = est::sun::stamp(est::sun::sun_three_largest(cfg_.six_face, c), now_us);
+  }
+  tm_.sun_flag = std::uint8_t(sun_.value.flag);
+}
+
+void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
+  if (!configured_) return;
+  ++tm_.steps;
+  if (!models(now_us)) {
+    tm_.state = EstState::NoOrbit;
+    out_.valid = false;
+    return;
+  }
+  measure_sun(now_us);
+  const bool mag_new = mag.b_valid && mag.b_t_us != last_mag_t_us_;
+  if (mag_new) last_mag_t_us_ = mag.b_t_us;
+  const math::Vec3f b_B_nT(float(mag.b_B_nT[0]), float(mag.b_B_nT[1]), float(mag.b_B_nT[2]));
+  const bool gyro_ok = gyro_n_ > 0;
+  const math::Vec3f gyro = gyro_ok ? math::Vec3f(gyro_sum_ / float(gyro_n_)) : math::Vec3f(math::Vec3f::Zero());
+  gyro_sum_.setZero();
+  gyro_n_ = 0;
+  const bool sun_ok = sun_.valid && !eclipse_;
+  if (!ukf_.initialised()) {
+    // Table 6.1 step 0.1: SVD Wahba with the seed weights σ⁻² (§6.2.2), only when trusted.
+    est::VectorObservation<float> o[2];
+    o[0].b_B = sun_.value.s_B; o[0].r_N = sun_N_; o[0].weight = 1.0f / 0.0034f; o[0].valid = sun_ok;
+    o[1].b_B = b_B_nT; o[1].r_N = b_N_nT_; o[1].weight = 1.0f / 0.0027f; o[1].valid = mag_new;
+    const est::WahbaSolution<float> w = est::wahba_svd(o, 2);
+    const est::UkfBiasMemory<float> mem = ukf_.bias_memory();
+    if (gyro_ok && ok(ukf_.init_from_wahba(w, gyro, now_us, mem.valid ? &mem : nullptr))) {
+      ++tm_.inits;
+      last_step_us_ = now_us;
+    }
+    tm_.state = ukf_.initialised() ? EstState::Running : EstState::WaitingInit;
+    out_.valid = false;
+    return;
+  }
+  est::UkfInput<float> in;
+  in.t_us = now_us;
+  in.dt_s = float(double(now_us - last_step_us_) * 1e-6);
+  last_step_us_ = now_us;
+  in.sun_B = sun_.value.s_B; in.sun_N = sun_N_; in.sun_new = sun_.valid; in.eclipse = eclipse_;
+  in.mag_B_nT = b_B_nT; in.mag_N_nT = b_N_nT_; in.mag_new = mag_new;
+  in.omega_meas_B = gyro; in.gyro_new = gyro_ok;
+  const Status s = ukf_.step(in);
+  const auto& e = ukf_.output();
+  out_.value.q_BN = e.value.q_BN;
+  out_.value.omega_BN_B = e.value.omega_BN_B;
+  out_.value.sigma_att_rad = e.value.attitude_sigma_rad;  // full-angle σ = 2·√P_qq (half-angle state)
+  out_.t_us = now_us;
+  out_.valid = e.valid;
+  tm_.gyro_bias_B = e.value.gyro_bias_B;
+  tm_.mag_bias_B_nT = e.value.mag_bias_B_nT;
+  for (int i = 0; i < 9; ++i) tm_.residual[i] = e.value.residual[i];
+  tm_.blocks = e.value.blocks;
+  tm_.ukf_faults = e.value.faults;
+  tm_.ukf_fault_count = e.value.fault_count;
+  tm_.p_resets = e.value.p_reset_count;
+  tm_.state = ok(s) ? EstState::Running : EstState::Degraded;
+}
+
+}  // namespace adcs::fw

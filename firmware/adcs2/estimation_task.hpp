@@ -1,0 +1,137 @@
+// ADCS2 attitude estimation task (issue G, deliverable 6), run from Adcs2App:
+//   10 Hz (control slot)  sample_gyro(): analog gyros through the ADC, summed
+//   1 Hz  (estimation)    step(): onboard models and the UKF
+// Onboard models at the board time t: UTC = epoch_utc + (t − t0) (the board clock is synced to
+// UTC once, later by the time telecommand), SGP4 (estimation/sgp4) from the uploaded TLE → r_N
+// (TEME), GMST-82, IGRF-14 degree 10 float (date refreshed daily) → b_N, Sun ephemeris
+// (estimation/sun, TT = UTC + TAI−UTC + 32.184 s) → sun_N, conical eclipse.
+// Measurements: voted magnetometer field (DetumbleChain telemetry, bias included), six
+// photodiodes (drivers/sunsensor → dark current/temperature/normalisation → three-largest
+// rule, seed 001 §3.1.3), gyro mean of the last ten 10 Hz samples.
+// Filter: AttitudeUkf12f with the tuned ADCS2 configuration (estimation/attitude/ukf_tuning.hpp),
+// initialised by the SVD Wahba solution only when trusted (Table 6.1 step 0.1); bias estimate
+// kept across re-initialisations (§6.3.3). The TLE and epoch come from configure() — in the
+// simulator from the scenario at node construction; in flight from the ADCS_TLE telecommand
+// (not yet wired). Outputs are Stamped with validity; telemetry says why it distrusts itself.
+#pragma once
+#include <cstdint>
+
+#include "common/core/stamped.hpp"
+#include "common/core/status.hpp"
+#include "common/math/quaternion.hpp"
+#include "drivers/gyro/analog_gyro.hpp"
+#include "drivers/sunsensor/sun_panels.hpp"
+#include "estimation/attitude/attitude_ukf.hpp"
+#include "estimation/igrf/igrf_model.hpp"
+#include "estimation/sgp4/sgp4.hpp"
+#include "estimation/sunsensor/albedo_onboard.hpp"
+#include "estimation/sunsensor/six_face_sun.hpp"
+#include "estimation/time/calendar.hpp"
+#include "firmware/common/detumble_chain.hpp"
+
+namespace adcs::fw {
+
+inline est::sun::SixFaceConfig no_unit_norm_fix() {
+  est::sun::SixFaceConfig c;
+  c.unit_norm_fix = false;
+  return c;
+}
+
+struct EstimationConfig {
+  const char* tle_line1 = nullptr;        //!< NUL-terminated TLE (copied into the Tle at configure)
+  const char* tle_line2 = nullptr;
+  est::JulianDate utc_at_t0{};            //!< UTC split JD at board time t0_us
+  TimeUs t0_us = 0;                       //!< [us] board time of utc_at_t0
+  int tai_minus_utc_s = 37;               //!< [s] leap seconds at the epoch (IERS, 2017–)
+  drivers::AnalogGyroConfig gyro{};
+  drivers::SunPanelsConfig sun{};
+  est::sun::ChannelCal photodiode_cal{170e-6f, 1.7e-6f, 1.08e-7f, 28.0f, 2.2e-4f};  //!< SLCD-61N8 (host_sim sun_sensors.hpp)
+  //! Three-largest rule (seed 001 §3.1.3) without the seed 000 §5.3 unit-norm fix: with the
+  //! solar flux known to a few % (E_inc/E_cal) the fix makes the smallest component worse
+  //! (0.1 → 0.3 in the sim, 10° errors; docs/SUNSENSOR_RATE.md inconsistency 3).
+  est::sun::SixFaceConfig six_face = no_unit_norm_fix();
+  math::Vec3f magnet_B = math::Vec3f(0.0f, 0.0f, -0.003f);  //!< [A m^2] permanent magnet (Table 3.6)
+  //! [kg m^2] onboard inertia in B (seed 001 Table B.2 principal values rotated by ^c q;
+  //! the filter runs in B, use_crf = false).
+  math::Mat3f inertia_B = math::Vec3f(0.0017f, 0.0022f, 0.0022f).asDiagonal();
+  int gyro_samples_per_step = 10;         //!< 10 Hz gyro into the 1 Hz filter
+  //! [rad] sun-vector 1σ for the UKF R (per unit-vector axis). The seed's 3.3° (§6.3.3) is
+  //! the photodiode noise; the six-face rule's 85° cut and the albedo residual add biased
+  //! errors of several degrees (sim p95 4.7°), so the sun is weighted down.
+  float sun_sigma_rad = 0.0581f;
+  bool albedo_compensation = true;        //!< sun vector with the onboard albedo model once the UKF runs
+  est::sun::AlbedoConfig albedo{};
+  bool gyro_propagation = false;          //!< ukf_tuning.hpp: dynamics (false) or gyro-driven
+};
+
+/// Why the estimate is (not) trusted (telemetry).
+enum class EstState : std::uint8_t {
+  NotConfigured = 0,  //!< no TLE / epoch
+  NoOrbit,            //!< SGP4 failed (stale or decayed TLE)
+  WaitingInit,        //!< no trusted Wahba solution yet (eclipse, parallel vectors, no sensors)
+  Running,            //!< filter running, estimate valid
+  Degraded,           //!< filter running with a fault this step (see ukf faults)
+};
+
+struct AttitudeEstimate {
+  math::Quatf q_BN;                                   //!< attitude of B rel. N (TEME)
+  math::Vec3f omega_BN_B = math::Vec3f::Zero();       //!< [rad/s]
+  float sigma_att_rad = 0.0f;                         //!< [rad] 1σ (largest axis)
+};
+
+struct EstimationTelemetry {
+  EstState state = EstState::NotConfigured;
+  math::Vec3f gyro_bias_B = math::Vec3f::Zero();      //!< [rad/s]
+  math::Vec3f mag_bias_B_nT = math::Vec3f::Zero();    //!< [nT]
+  float residual[9] = {};                             //!< sun, mag (unit vector), gyro [rad/s]
+  std::uint8_t blocks = 0;                            //!< est::UkfBlock mask of the last update
+  std::uint16_t ukf_faults = 0;                       //!< est::UkfFault bits of the last step
+  std::uint32_t ukf_fault_count = 0, p_resets = 0;
+  bool eclipse = false;                               //!< onboard model (illuminated fraction < 0.95)
+  std::uint8_t sun_flag = 0;                          //!< est::sun::SunFlag of the last sun vector
+  std::uint32_t steps = 0, inits = 0, gyro_samples = 0, gyro_invalid = 0;
+  std::uint8_t sgp4_error = 0;                        //!< est::Sgp4Error of the last propagation
+};
+
+class EstimationTask {
+ public:
+  EstimationTask() = default;
+  /// Parses the TLE, initialises SGP4 and the filter; adc nullptr: no gyros/sun sensors.
+  [[nodiscard]] Status configure(const EstimationConfig& cfg, hal::Adc* adc);
+  bool configured() const { return configured_; }
+  /// 10 Hz: one gyro sample into the running mean.
+  void sample_gyro(TimeUs now_us);
+  /// 1 Hz: models, measurements, Wahba/UKF. mag: the voted field of this period.
+  void step(TimeUs now_us, const DetumbleTelemetry& mag);
+
+  const Stamped<AttitudeEstimate>& output() const { return out_; }
+  const EstimationTelemetry& telemetry() const { return tm_; }
+  const Stamped<est::sun::SunVectorMeas>& sun_measurement() const { return sun_; }
+  const math::Vec3f& model_sun_N() const { return sun_N_; }
+  const math::Vec3f& model_field_N_nT() const { return b_N_nT_; }
+
+ private:
+  bool models(TimeUs now_us);
+  void measure_sun(TimeUs now_us);
+
+  EstimationConfig cfg_{};
+  bool configured_ = false;
+  est::Sgp4 sgp4_{};
+  est::IgrfModel<float, est::kIgrfOnboardDegree> igrf_{};
+  double igrf_day_ = -1.0;                 // JD day of the last set_date
+  est::AttitudeUkf12f ukf_{};
+  drivers::AnalogGyro gyro_{nullptr, drivers::AnalogGyroConfig{}};
+  drivers::SunPanels sun_panels_{nullptr, drivers::SunPanelsConfig{}};
+  math::Vec3f gyro_sum_ = math::Vec3f::Zero();
+  int gyro_n_ = 0;
+  math::Vec3f sun_N_ = math::Vec3f::UnitX(), b_N_nT_ = math::Vec3f::Zero();
+  math::Vec3f r_N_km_ = math::Vec3f::Zero();
+  bool eclipse_ = false;
+  TimeUs last_mag_t_us_ = 0;
+  TimeUs last_step_us_ = 0;
+  Stamped<est::sun::SunVectorMeas> sun_{};
+  Stamped<AttitudeEstimate> out_{};
+  EstimationTelemetry tm_{};
+};
+
+}  // namespace adcs::fw

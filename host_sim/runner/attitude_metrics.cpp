@@ -1,0 +1,130 @@
+#include "host_sim/runner/attitude_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "estimation/time/leap_seconds.hpp"
+#include "host_sim/devices/sim_board.hpp"
+
+namespace adcs::sim {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+nlohmann::ordered_json stats(std::vector<double> v, bool with_rms = true) {
+  nlohmann::ordered_json j;
+  if (v.empty()) {
+    j["max"] = nullptr;
+    j["p95"] = nullptr;
+    if (with_rms) j["rms"] = nullptr;
+    j["n"] = 0;
+    return j;
+  }
+  std::sort(v.begin(), v.end());
+  double ss = 0.0;
+  for (double x : v) ss += x * x;
+  j["max"] = v.back();
+  j["p95"] = v[static_cast<std::size_t>(0.95 * static_cast<double>(v.size() - 1))];
+  if (with_rms) j["rms"] = std::sqrt(ss / static_cast<double>(v.size()));
+  j["n"] = v.size();
+  return j;
+}
+
+}  // namespace
+
+Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Scenario& sc,
+                            const EnvironmentModel& env) {
+  fw::EstimationConfig c;
+  c.tle_line1 = sc.env.tle_line1.c_str();
+  c.tle_line2 = sc.env.tle_line2.c_str();
+  c.utc_at_t0 = env.start_jd_utc();
+  c.t0_us = 0;
+  const est::CalendarDate cal = est::calendar_from_jd(env.start_jd_utc());
+  const Result<int> leap = est::tai_minus_utc_s(cal);
+  c.tai_minus_utc_s = leap.ok() ? leap.value() : 37;
+  c.magnet_B = sc.spacecraft.permanent_magnet_B.cast<float>();
+  c.inertia_B = sc.spacecraft.inertia_B.cast<float>();
+  if (const char* e = std::getenv("ADCS_SUN_SIGMA")) c.sun_sigma_rad = float(std::atof(e));  // nominal (the truth has inertia_error)
+  return task.configure(c, &board.adc());
+}
+
+void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3d& omega_BN_B,
+                             const math::Vec3d& sun_B, double illumination, const fw::EstimationTask& est) {
+  ++updates_;
+  last_tm_ = est.telemetry();
+  const auto& sun = est.sun_measurement();
+  if (sun.valid && illumination > 0.5 && sun.t_us != last_est_us_ && std::fabs(sun.t_us * 1e-6 - t) < 0.2) {
+    sun_err_deg_.push_back(kDeg * std::atan2(sun.value.s_B.cast<double>().cross(sun_B).norm(),
+                                             sun.value.s_B.cast<double>().dot(sun_B)));
+    if (std::getenv("ADCS_SUN_DEBUG") != nullptr && sun_err_deg_.back() > 10.0) {
+      std::fprintf(stderr, "sun t %.1f err %.1f ill %.2f meas (%.3f %.3f %.3f) true (%.3f %.3f %.3f) nlit %d\n", t, sun_err_deg_.back(),
+                   illumination, sun.value.s_B.x(), sun.value.s_B.y(), sun.value.s_B.z(), sun_B.x(), sun_B.y(), sun_B.z(), sun.value.n_lit);
+    }
+  }
+  const auto& o = est.output();
+  if (!o.valid) {
+    last_bad_t_ = t;
+    return;
+  }
+  if (o.t_us == last_est_us_) return;  // one sample per new estimate
+  last_est_us_ = o.t_us;
+  ++valid_;
+  any_valid_ = true;
+  const double lag = t - static_cast<double>(o.t_us) * 1e-6;  // ≤ 0.1 s
+  const math::Quatd q_est = math::propagate(o.value.q_BN.cast<double>(), o.value.omega_BN_B.cast<double>(), lag);
+  Sample s;
+  s.t = t;
+  s.ang_deg = kDeg * math::angle_between(q_est, q_BN);
+  s.euler_deg = kDeg * math::to_euler123(math::attitude_error(q_est, q_BN)).cwiseAbs().maxCoeff();
+  s.rate_deg_s = kDeg * (o.value.omega_BN_B.cast<double>() - omega_BN_B).norm();
+  s.sunlit = illumination >= 0.5;
+  if (s.ang_deg >= 5.0) last_bad_t_ = t;
+  if (std::getenv("ADCS_ATT_DEBUG") != nullptr && (valid_ % 50) == 1) {
+    const auto& tm = est.telemetry();
+    std::fprintf(stderr, "t %.1f ang %.2f rate_err %.3f sunlit %d sun_ok %d sun_err %.1f blocks %d bg %.3f %.3f %.3f bm %.0f %.0f %.0f sig %.2f\n", t, s.ang_deg,
+                 s.rate_deg_s, int(s.sunlit), int(sun.valid), sun_err_deg_.empty() ? -1.0 : sun_err_deg_.back(), tm.blocks,
+                 tm.gyro_bias_B.x() * kDeg, tm.gyro_bias_B.y() * kDeg, tm.gyro_bias_B.z() * kDeg, tm.mag_bias_B_nT.x(),
+                 tm.mag_bias_B_nT.y(), tm.mag_bias_B_nT.z(), o.value.sigma_att_rad * kDeg);
+  }
+  samples_.push_back(s);
+}
+
+void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
+  const bool conv = any_valid_ && !samples_.empty() && samples_.back().ang_deg < 5.0;
+  j["convergence_time_s"] = conv ? nlohmann::ordered_json(last_bad_t_) : nlohmann::ordered_json(nullptr);
+  std::vector<double> sunlit, eclipse, rate, w1, e_sun, e_ecl;
+  for (const Sample& s : samples_) {
+    if (s.t <= 1000.0) w1.push_back(s.euler_deg);
+    else (s.sunlit ? e_sun : e_ecl).push_back(s.euler_deg);
+    if (!conv || s.t <= last_bad_t_) continue;
+    (s.sunlit ? sunlit : eclipse).push_back(s.ang_deg);
+    rate.push_back(s.rate_deg_s);
+  }
+  nlohmann::ordered_json a;
+  a["sunlit"] = stats(sunlit);
+  a["eclipse"] = stats(eclipse);
+  j["attitude_error_deg"] = a;
+  const auto mx = [](const std::vector<double>& v) {
+    return v.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(*std::max_element(v.begin(), v.end()));
+  };
+  j["euler_error_max_deg"] = {{"w1_0_1000s", mx(w1)}, {"sunlit_after_1000s", mx(e_sun)}, {"eclipse_after_1000s", mx(e_ecl)}};
+  nlohmann::ordered_json sv = stats(sun_err_deg_, false);
+  j["sun_vector_error_deg"] = sv;
+  j["rate_error_deg_s"] = stats(rate);
+  const fw::EstimationTelemetry& tm = last_tm_;
+  nlohmann::ordered_json e;
+  e["valid_fraction"] = updates_ > 0 ? static_cast<double>(valid_) * 10.0 / static_cast<double>(updates_) : 0.0;
+  e["state"] = static_cast<int>(tm.state);
+  e["inits"] = tm.inits;
+  e["p_resets"] = tm.p_resets;
+  e["ukf_fault_steps"] = tm.ukf_fault_count;
+  e["gyro_bias_deg_s"] = {tm.gyro_bias_B.x() * kDeg, tm.gyro_bias_B.y() * kDeg, tm.gyro_bias_B.z() * kDeg};
+  e["mag_bias_nT"] = {tm.mag_bias_B_nT.x(), tm.mag_bias_B_nT.y(), tm.mag_bias_B_nT.z()};
+  e["gyro_samples"] = tm.gyro_samples;
+  e["gyro_invalid"] = tm.gyro_invalid;
+  j["estimation"] = e;
+}
+
+}  // namespace adcs::sim

@@ -1,0 +1,59 @@
+// Attitude-determination summary metrics (issue G, docs/SCENARIOS.md "summary.json") and the
+// scenario → ADCS2 estimation-task configuration.
+//
+// The estimate (fw::EstimationTask::output(), referring to its t_us) is carried to the truth
+// time with its own rate (q propagated over ≤ 0.1 s) and compared with the truth quaternion:
+// error = rotation angle of q_est ⊗ q_true⁻¹.
+//   convergence_time_s     first time after which the error stays < 5° to the end (null: never)
+//   attitude_error_deg     {sunlit, eclipse}: {max, p95, rms} after convergence (eclipse:
+//                          truth illumination < 0.5)
+//   euler_error_max_deg    largest |1-2-3 Euler angle| of the error per seed Table 6.2 window:
+//                          w1 0–1000 s, then sunlit / eclipse after 1000 s
+//   sun_vector_error_deg   {p95, max} of the photodiode sun vector vs the truth (valid samples
+//                          in sunlight), whole run
+//   rate_error_deg_s       {p95, max, rms} of |ω_est − ω_true| after convergence
+//   estimation             {valid_fraction, inits, p_resets, ukf_fault_steps, final biases}
+#pragma once
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/math/quaternion.hpp"
+#include "firmware/adcs2/estimation_task.hpp"
+#include "host_sim/env/environment_model.hpp"
+#include "host_sim/scenario/scenario.hpp"
+
+namespace adcs::sim {
+
+class SimBoard;
+
+/// TLE lines and start epoch of the scenario into an ADCS2 estimation task, with the board
+/// ADC (gyros, photodiodes). The task keeps no pointer to the strings. Board time 0 = start.
+/// (Flight: the ADCS_TLE telecommand and the time sync; not wired yet.)
+[[nodiscard]] Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Scenario& sc,
+                                          const EnvironmentModel& env);
+
+class AttitudeMetrics {
+ public:
+  /// One sample at truth time t [s] (after the period), truth attitude/rate, truth Sun in B
+  /// and illumination fraction.
+  void update(double t, const math::Quatd& q_BN, const math::Vec3d& omega_BN_B, const math::Vec3d& sun_B,
+              double illumination, const fw::EstimationTask& est);
+  void write(nlohmann::ordered_json& j) const;
+  bool any() const { return !samples_.empty(); }
+
+ private:
+  struct Sample {
+    double t, ang_deg, euler_deg, rate_deg_s;
+    bool sunlit;
+  };
+  std::vector<Sample> samples_;
+  std::vector<double> sun_err_deg_;
+  double last_bad_t_ = 0.0;  // [s] last time the error was ≥ 5° (or no valid estimate)
+  bool any_valid_ = false;
+  std::size_t updates_ = 0, valid_ = 0;
+  TimeUs last_est_us_ = 0;
+  fw::EstimationTelemetry last_tm_{};
+};
+
+}  // namespace adcs::sim
