@@ -2,24 +2,29 @@
 
 namespace adcs::fw {
 
-Adcs1App::Adcs1App(const BoardHardware& hw)
-    : clock_(hw.clock), arb_(hw.arbitration), chain_(hw), core_(hw.clock, {"housekeeping", &control_slot, &housekeeping_slot, this}) {
-  chain_.set_enabled(true);
-}
+Adcs1App::Adcs1App(const BoardHardware& hw, const ModeHardware& mh)
+    : clock_(hw.clock),
+      arb_(hw.arbitration),
+      chain_(hw),
+      modes_(modes::Board::Adcs1, mh),
+      core_(hw.clock, {"housekeeping", &control_slot, &housekeeping_slot, this}),
+      watchdog_(mh.watchdog) {}
 
-Adcs1App::Adcs1App(hal::Clock& clock)
+Adcs1App::Adcs1App(hal::Clock& clock, const ModeHardware& mh)
     : clock_(clock),
       arb_(null_.arbitration),
       chain_(null_.hardware(clock)),
-      core_(clock, {"housekeeping", &control_slot, &housekeeping_slot, this}) {
-  chain_.set_enabled(true);
-}
+      modes_(modes::Board::Adcs1, mh),
+      core_(clock, {"housekeeping", &control_slot, &housekeeping_slot, this}),
+      watchdog_(mh.watchdog) {}
 
 Status Adcs1App::init() {
   const Status s = chain_.init();
   if (!ok(s)) {
     return s;
   }
+  (void)modes_.init(clock_.now_us());  // a failed store leaves defaults (init_status())
+  core_.set_watchdog(watchdog_);
   return core_.init();
 }
 
@@ -31,13 +36,24 @@ void Adcs1App::poll_at(TimeUs now) {
 void Adcs1App::control_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs1App*>(self);
   ++app->core_.counters().control_cycles;
-  app->chain_.control(now_us, app->arb_.actuators_free());
+  const ModeDecision d = app->modes_.decide();  // Table 3.11 for the present mode
+  app->chain_.set_enabled(d.detumble && app->detumble_permit_);
+  if (d.sample_mag) {
+    app->chain_.set_unit_mask(d.mag_unit_mask);
+    app->chain_.control(now_us, app->arb_.actuators_free());
+    app->modes_.mag_samples(app->chain_.unit_sample(0), app->chain_.unit_sample(1), app->chain_.lsb_nT());
+  } else {
+    app->chain_.idle();
+  }
+  const DetumbleTelemetry& tm = app->chain_.telemetry();
+  app->modes_.step(now_us, tm.detumbled && tm.detumbled_valid, modes::RateInput{});  // no rate on ADCS1
 }
 
 void Adcs1App::housekeeping_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs1App*>(self);
   ++app->core_.counters().slow_cycles;
   app->chain_.housekeeping(now_us);
+  app->modes_.housekeeping(now_us);
 }
 
 }  // namespace adcs::fw

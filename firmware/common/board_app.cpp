@@ -3,6 +3,7 @@
 namespace adcs::fw {
 
 Status BoardApp::init() {
+  if (watchdog_ != nullptr) watchdog_->start(kWatchdogTimeoutMs);
   const Status a = scheduler_.add("control", kControlPeriodUs, 0, slots_.control, slots_.ctx);
   if (!ok(a)) {
     return a;
@@ -15,7 +16,8 @@ void BoardApp::poll_at(TimeUs now) {
   if (now >= next_watchdog_check_us_) {
     next_watchdog_check_us_ = now + kWatchdogCheckUs;
     if (scheduler_.all_ran_since_last_check()) {
-      ++counters_.watchdog_kicks;  // the board's watchdog driver is kicked here (issue F)
+      ++counters_.watchdog_kicks;
+      if (watchdog_ != nullptr) watchdog_->kick();
     } else {
       ++counters_.watchdog_withheld;
     }

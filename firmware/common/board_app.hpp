@@ -8,6 +8,7 @@
 #include "common/core/status.hpp"
 #include "firmware/common/scheduler.hpp"
 #include "hal/clock.hpp"
+#include "hal/watchdog.hpp"
 
 namespace adcs::fw {
 
@@ -15,6 +16,7 @@ constexpr TimeUs kControlPeriodUs = 100000;      //!< [us] 10 Hz control slot (s
 constexpr TimeUs kSlowPeriodUs = 1000000;        //!< [us] 1 Hz estimation slot (seed 001 §6.3)
 constexpr TimeUs kSlowOffsetUs = 50000;          //!< [us] keeps the 1 Hz slot off the 10 Hz edge
 constexpr TimeUs kWatchdogCheckUs = 2000000;     //!< [us] every slot must have run in this window
+constexpr std::uint32_t kWatchdogTimeoutMs = 5000;  //!< [ms] > 2 check windows: one missed check resets
 
 struct AppCounters {
   std::uint32_t control_cycles = 0;
@@ -34,6 +36,9 @@ class BoardApp {
 
   BoardApp(hal::Clock& clock, const Slots& slots) : clock_(clock), slots_(slots) {}
 
+  /// The board's independent watchdog (nullptr: none). Started by init(), kicked only when
+  /// every slot ran since the previous check; a hung slot therefore resets the board.
+  void set_watchdog(hal::Watchdog* wd) { watchdog_ = wd; }
   Status init();
   /// One pass of the main loop: runs due slots, applies the watchdog policy.
   void poll() { poll_at(clock_.now_us()); }
@@ -44,6 +49,7 @@ class BoardApp {
 
  private:
   hal::Clock& clock_;
+  hal::Watchdog* watchdog_ = nullptr;
   Slots slots_;
   Scheduler<4> scheduler_;
   AppCounters counters_;

@@ -25,7 +25,9 @@ int board_main(const char* board, std::uint32_t cpu_hz, void (*run_selftests)(Se
   // Static storage, not the stack: the application object (about 1.4 KB on ADCS1 with the
   // detumble chain) would take most of ADCS1's 2 KB stack. board_main() runs once per boot.
   static hal::SysTickClock clock(cpu_hz);
-  static App app(clock);
+  // Flight start (issue F): cold boot through DIAGNOSTICS and the §6.8 timer. No EEPROM on
+  // the QEMU machines: the parameter store lives in RAM (nothing persists across runs).
+  static App app(clock, ModeHardware{nullptr, nullptr, modes::ResetCause::PowerOn, StartMode::Boot});
   if (!ok(app.init())) {
     console.println("FATAL: application init failed");
     return 2;

@@ -44,6 +44,7 @@ struct DetumbleTelemetry {
 template <class S>
 class DetumbleChain {
  public:
+  using Scalar = S;
   using N = control::bdot::Num<S>;
   static constexpr control::bdot::BdotConfig<S> kBdotConfig = control::bdot::BdotConfig<S>::designed();
   static constexpr control::bdot::ScalingConfig<S> kScaling = control::bdot::ScalingConfig<S>::seed();
@@ -58,8 +59,29 @@ class DetumbleChain {
     return bdot_.configure(kBdotConfig);
   }
 
+  /// Replaces the B-dot configuration (e.g. BdotConfig::seed() for seed replication, a
+  /// parameter-store value later); on error the controller commands zero (Bdot::configure).
+  [[nodiscard]] Status configure(const control::bdot::BdotConfig<S>& cfg) { return bdot_.configure(cfg); }
+
   void set_enabled(bool on) { tm_.enabled = on; }
   bool enabled() const { return tm_.enabled; }
+  /// Units allowed into the vote (bit u = unit u; the mode core's FDI selection). A masked
+  /// unit is still read (its driver keeps counting) but enters the vote as invalid.
+  void set_unit_mask(std::uint8_t mask) { unit_mask_ = mask; }
+  /// The unit's sample of the last control() (before masking), for the FDI.
+  const drivers::MagCounts& unit_sample(int unit) const { return unit_[unit]; }
+  std::int32_t lsb_nT() const { return mag_[0].config().lsb_nT; }
+
+  /// A period without sampling or control (IDLE, Table 3.11): coils off once, no window.
+  void idle() {
+    if (!idle_) {
+      hb_.init();
+      idle_ = true;
+    }
+    for (std::int32_t& m : tm_.m_B_uAm2) m = 0;
+    tm_.m_valid = false;
+    tm_.actuators_allowed = false;
+  }
 
   /// Main-loop pass: actuation edges and the magnetometer request in the window.
   void service(TimeUs now_us, bool allowed) {
@@ -72,8 +94,13 @@ class DetumbleChain {
 
   /// 10 Hz: sample -> vote -> B-dot -> scaling -> H-bridges.
   void control(TimeUs now_us, bool allowed) {
-    const drivers::MagCounts a = mag_[0].fetch(now_us);
-    const drivers::MagCounts b = mag_[1].fetch(now_us);
+    idle_ = false;
+    unit_[0] = mag_[0].fetch(now_us);
+    unit_[1] = mag_[1].fetch(now_us);
+    drivers::MagCounts a = unit_[0];
+    drivers::MagCounts b = unit_[1];
+    a.valid = a.valid && (unit_mask_ & 1U) != 0;
+    b.valid = b.valid && (unit_mask_ & 2U) != 0;
     const drivers::MagCounts v = voter_.vote(a, b);
     control::bdot::MagSample<S> s{};
     for (int i = 0; i < 3; ++i) {
@@ -144,6 +171,9 @@ class DetumbleChain {
 
   drivers::Hmc6343 mag_[kMagUnits];
   drivers::MagVoter voter_{};
+  drivers::MagCounts unit_[kMagUnits]{};
+  std::uint8_t unit_mask_ = 0x3;
+  bool idle_ = false;
   drivers::HbridgeDriver hb_;
   control::bdot::Bdot<S> bdot_{};
   control::bdot::BdotOutput<S> out_{};

@@ -128,6 +128,8 @@ void read_devices(TomlReader& r, Scenario& s) {
     s.actuators.axis_lost[a[0] - 'x'] = true;
   }
   s.detumble_enabled = r.boolean("firmware.detumble_enabled", s.detumble_enabled);
+  s.start_mode = r.string("firmware.start_mode", s.start_mode);
+  if (s.start_mode != "detumble" && s.start_mode != "boot") r.fail("firmware.start_mode", "expected \"detumble\" or \"boot\"");
   const std::string ctrl = r.string("firmware.bdot", "designed");
   if (ctrl == "designed") s.bdot_preset = BdotPreset::kDesigned;
   else if (ctrl == "seed") s.bdot_preset = BdotPreset::kSeed;

@@ -75,6 +75,7 @@ struct Scenario {
   ActuatorErrors actuators;
   std::vector<Fault> faults;
   bool detumble_enabled = true;   //!< firmware detumble mode flag (the apps' default: on)
+  std::string start_mode = "detumble";  //!< firmware.start_mode: "detumble" (bench) | "boot" (cold boot, issue F)
   BdotPreset bdot_preset = BdotPreset::kDesigned;
   double bdot_wc_rad_s = 0.0;     //!< [rad/s] > 0 overrides the preset's SVF cutoff w_c
   DetumbleScoring detumble;

@@ -1,0 +1,109 @@
+#include "host_sim/runner/fault_injector.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace adcs::sim {
+namespace {
+
+bool is_board_kind(const std::string& k) { return k == "reset" || k == "brownout" || k == "hang"; }
+bool is_mag_kind(const std::string& k) { return k == "mag_dropout" || k == "mag_fail" || k == "mag_stuck"; }
+
+}  // namespace
+
+FaultInjector::FaultInjector(const std::vector<Fault>& faults, const std::vector<std::string>& boards) {
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const Fault& f = faults[i];
+    const std::string where = "faults[" + std::to_string(i) + "] (" + f.kind + "): ";
+    if (!is_board_kind(f.kind) && !is_mag_kind(f.kind)) {
+      throw std::invalid_argument(where + "kind must be reset, brownout, hang, mag_dropout, mag_fail or mag_stuck");
+    }
+    if (!(f.t_s >= 0.0) || !(f.value >= 0.0) || !std::isfinite(f.value)) {
+      throw std::invalid_argument(where + "t_s and value must be >= 0");
+    }
+    Entry e;
+    e.t_us = static_cast<TimeUs>(std::llround(f.t_s * 1e6));
+    e.kind = f.kind;
+    e.value = f.value;
+    std::string t = f.target == "all" ? "" : f.target;
+    if (is_mag_kind(f.kind)) {
+      const std::size_t dot = t.find('.');
+      const std::string unit = dot == std::string::npos ? t : t.substr(dot + 1);
+      e.board = dot == std::string::npos ? "" : t.substr(0, dot);
+      if (unit == "mag0") e.unit = 0;
+      else if (unit == "mag1") e.unit = 1;
+      else if (unit == "mag") e.unit = -1;
+      else throw std::invalid_argument(where + "target must be [board.]mag0, mag1 or mag, got \"" + f.target + "\"");
+      if (f.kind == "mag_dropout" && !(f.value > 0.0)) throw std::invalid_argument(where + "value (dropout length, s) must be > 0");
+    } else {
+      e.board = t;
+    }
+    if (!e.board.empty()) {
+      bool found = false;
+      for (const std::string& b : boards) found = found || b == e.board;
+      if (!found) throw std::invalid_argument(where + "board \"" + e.board + "\" is not in sim.boards");
+    }
+    entries_.push_back(e);
+  }
+}
+
+void FaultInjector::apply(TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>>& nodes) {
+  for (Entry& e : entries_) {
+    if (e.done || e.t_us > t_us) continue;
+    e.done = true;
+    start(e, t_us, nodes);
+  }
+  for (std::size_t i = 0; i < pending_.size();) {
+    Pending& p = pending_[i];
+    if (p.t_end_us > t_us) {
+      ++i;
+      continue;
+    }
+    Hmc6343Device& m = nodes[p.node]->board().magnetometer(p.unit);
+    if (p.stuck) m.model().set_params(p.saved);
+    else m.set_failed(false);
+    pending_.erase(pending_.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+}
+
+void FaultInjector::start(const Entry& e, TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>>& nodes) {
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    FirmwareNode& node = *nodes[n];
+    if (!e.board.empty() && e.board != node.name()) continue;
+    ++injected_;
+    if (e.kind == "reset") node.reset(t_us, modes::ResetCause::External);
+    else if (e.kind == "brownout") node.power_cycle(t_us, e.value > 0.0 ? e.value : 1.0);
+    else if (e.kind == "hang") node.hang(t_us, e.value);
+    else {
+      for (int u = 0; u < 2; ++u) {
+        if (e.unit < 0 || e.unit == u) start_mag(e, t_us, n, node, u);
+      }
+    }
+  }
+}
+
+void FaultInjector::start_mag(const Entry& e, TimeUs t_us, std::size_t n, FirmwareNode& node, int unit) {
+  Hmc6343Device& m = node.board().magnetometer(unit);
+  Pending p;
+  p.node = n;
+  p.unit = unit;
+  p.t_end_us = e.value > 0.0 && e.kind != "mag_fail" ? t_us + static_cast<TimeUs>(std::llround(e.value * 1e6))
+                                                      : ~TimeUs{0};
+  if (e.kind == "mag_stuck") {
+    // Output frozen: (I + G) = 0, no noise, bias = the present field in sensor axes.
+    p.stuck = true;
+    p.saved = m.model().params();
+    MagnetometerParams q = p.saved;
+    const double t_s = static_cast<double>(t_us) * 1e-6;
+    q.bias_S = q.dcm_SB * node.board().field_at_magnetometer_B(unit, t_s);
+    q.gain_G = -math::Mat3d::Identity();
+    q.noise_angle_rad = 0.0;
+    q.noise_sigma_T = 0.0;
+    m.model().set_params(q);
+  } else {
+    m.set_failed(true);
+  }
+  pending_.push_back(p);
+}
+
+}  // namespace adcs::sim
