@@ -70,11 +70,12 @@ struct BdotConfig {
   std::uint8_t outlier_window = 5;      //!< [samples] median window, 3..kMaxWindow
   Field outlier_threshold_uT{};         //!< [uT] |x − median| above => outlier (<= 0: off)
   DetectorConfig<S> done{};             //!< detumble-done detection
-  // Fast-tumble branch (docs/BDOT.md "Fast tumbles and the 10 Hz limit"): when the mean
-  // per-sample field rotation |Δb|²/|b|² (EMA, 2^-fast_shift) exceeds fast_enter_step2 the
+  // Fast-tumble branch (docs/BDOT.md "Fast tumbles and the 10 Hz limit"): when the
+  // per-sample field rotation |Δb|²/|b|² exceeds fast_enter_step2 four samples in a row the
   // outlier window and the SVF are bypassed (their lag turns damping into spin-up above
   // ~150 deg/s) and Ḃ(t_k) comes from the field's rotation between two samples (cross product,
-  // no half-sample lag); below fast_leave_step2 the normal path resumes.
+  // no half-sample lag); when its EMA (2^-fast_shift) is below fast_leave_step2 the normal
+  // path resumes.
   Sq fast_enter_step2{};                //!< [rad²] per sample; 0: branch off (seed preset)
   Sq fast_leave_step2{};                //!< [rad²] per sample, <= fast_enter_step2
   std::uint8_t fast_shift = 3;          //!< EMA coefficient 2^-shift
@@ -174,6 +175,7 @@ class Bdot {
   bool have_prev_ = false;
   bool fast_ = false;
   Sq lp_step2_{};            // EMA of |Δb|² [uT²]
+  std::uint8_t big_run_ = 0; // consecutive samples above the entry step
 };
 
 // ---- configuration presets (constexpr: double only at compile time) ----
@@ -197,8 +199,11 @@ constexpr BdotConfig<S> BdotConfig<S>::seed() {
   c.b_abs_max_uT = N::template from<Field>(200.0);  // HMC6343 range ±2 G (§3.1.3)
   c.b_norm_min_uT = N::template from<Field>(5.0);   // LEO field >= 18 uT at 630 km (§4.5)
   c.outlier_threshold_uT = N::template from<Field>(10.0);
-  c.done.enter_rate2 = N::template from<Sq>((0.15 * 0.017453292519943295) * (0.15 * 0.017453292519943295));
-  c.done.leave_rate2 = N::template from<Sq>((0.30 * 0.017453292519943295) * (0.30 * 0.017453292519943295));
+  // detumble-done on |LP(Ḃ)|/|B| (an estimate of |ω⊥|, the rate perpendicular to B): enter
+  // below 0.2 deg/s, leave above 0.5 deg/s (>= the per-axis 0.3 of Table 7.1 on two axes)
+  c.done.enter_rate2 = N::template from<Sq>((0.20 * 0.017453292519943295) * (0.20 * 0.017453292519943295));
+  c.done.leave_rate2 = N::template from<Sq>((0.50 * 0.017453292519943295) * (0.50 * 0.017453292519943295));
+  c.done.raw_max_rate2 = N::template from<Sq>((20.0 * 0.017453292519943295) * (20.0 * 0.017453292519943295));
   c.fast_enter_step2 = N::template from<Sq>(0.0);  // the seed has no fast-tumble branch
   c.fast_leave_step2 = N::template from<Sq>(0.0);
   return c;

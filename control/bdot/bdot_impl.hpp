@@ -25,7 +25,8 @@ Status Bdot<S>::configure(const BdotConfig<S>& c) {
     ok_limits = ok_limits && c.m_max_B[i] >= Dipole{};
   }
   // enter <= leave <= 1 rad/s (the fixed comparison needs ω_thr² <= 1 to stay in 64 bits).
-  const bool ok_done = c.done.shift >= 1 && c.done.shift <= 20 &&
+  const bool ok_done = c.done.shift >= 1 && c.done.shift <= 20 && c.done.vec_shift >= 1 && c.done.vec_shift <= 12 &&
+                       !N::sq_less(kOneSq, kOneSq, c.done.raw_max_rate2) &&
                        !N::sq_less(c.done.leave_rate2, kOneSq, c.done.enter_rate2) &&
                        !N::sq_less(kOneSq, kOneSq, c.done.leave_rate2);
   // fast branch: leave <= enter <= 1 rad² per sample, EMA shift 0..8
@@ -66,6 +67,7 @@ void Bdot<S>::reset() {
   have_prev_ = false;
   fast_ = false;
   lp_step2_ = Sq{};
+  big_run_ = 0;
 }
 
 // Ḃ at t_k of a field turning between two samples: for a rotation ω over T_s,
@@ -113,10 +115,17 @@ bool Bdot<S>::update_fast(const Vec3T<Field>& x) {
   if (!have_prev_ || !N::sq_less(kZero, N::template from<Sq>(1.0), cfg_.fast_enter_step2)) {
     return false;  // no previous sample, or the branch is off (enter == 0)
   }
-  N::ema(lp_step2_, N::norm2(x - x_prev_), cfg_.fast_shift);
+  const Sq step2 = N::norm2(x - x_prev_);
+  N::ema(lp_step2_, step2, cfg_.fast_shift);
   const Sq b2 = N::norm2(x);
-  if (!fast_ && !N::sq_less(lp_step2_, cfg_.fast_enter_step2, b2)) {
+  // Entry needs kFastRun large steps in a row: a glitch makes at most two (in and out), and
+  // the outlier window handles it; 3 deg noise exceeds 0.15 rad with p ≈ 1.6 % per sample.
+  constexpr std::uint8_t kFastRun = 4;
+  const bool big = !N::sq_less(step2, cfg_.fast_enter_step2, b2);
+  big_run_ = big ? static_cast<std::uint8_t>(big_run_ < kFastRun ? big_run_ + 1 : kFastRun) : 0;
+  if (!fast_ && big_run_ >= kFastRun) {
     fast_ = true;
+    lp_step2_ = step2;
     ++faults_.fast_entries;
   } else if (fast_ && N::sq_less(lp_step2_, cfg_.fast_leave_step2, b2)) {
     fast_ = false;

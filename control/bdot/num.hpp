@@ -128,6 +128,11 @@ struct Num<QB> {
     return Gain::from_raw(static_cast<std::int32_t>(rounded > 0x7FFFFFFFU ? 0x7FFFFFFFU : rounded));
   }
   static constexpr void ema(Sq& y, Sq x, int shift) { y.raw += fixed::round_shift(x.raw - y.raw, shift); }
+  /// EMA of a Q16 value (rate vector components): y += (x − y)·2^-shift, rounded.
+  static constexpr void ema(fixed::Q<16>& y, fixed::Q<16> x, int shift) {
+    y = fixed::Q<16>::from_raw(static_cast<std::int32_t>(
+        y.raw() + fixed::round_shift(std::int64_t{x.raw()} - std::int64_t{y.raw()}, shift)));
+  }
   /// a < t2·b with t2 <= 1 (Q32) and b < 2^50 (Q32): b is reduced to Q12 before the product.
   static constexpr bool sq_less(Sq a, Sq t2, Sq b) {
     const std::int64_t b12 = fixed::round_shift(b.raw, 20);
