@@ -10,7 +10,7 @@
 namespace adcs::ground {
 
 Client::Client(const std::string& bus_spec, csp::Version version, std::uint16_t own_address)
-    : version_(version) {
+    : version_(version), own_(own_address) {
   std::string err;
   backend_ = hal::open_can_backend(bus_spec, err);
   if (!backend_) {
@@ -31,7 +31,7 @@ std::uint64_t Client::now_us() const {
 }
 
 bool Client::transact(std::uint16_t dst, std::uint8_t dport, const std::uint8_t* data,
-                      std::size_t n, double timeout_s, csp::Packet& reply) {
+                      std::size_t n, double timeout_s, csp::Packet& reply, const Signer& sign) {
   if (n > csp::kMtu) {
     throw UsageError("request of " + std::to_string(n) + " bytes exceeds the CSP MTU");
   }
@@ -45,6 +45,13 @@ bool Client::transact(std::uint16_t dst, std::uint8_t dport, const std::uint8_t*
     std::memcpy(p.data, data, n);
   }
   p.length = static_cast<std::uint16_t>(n);
+  if (sign) {
+    sign(own_, dst, c->local_port, dport, p);
+    if (p.length > csp::kMtu) {
+      router_->close(*c);
+      throw UsageError("signed request exceeds the CSP MTU");
+    }
+  }
   const Status s = router_->send(*c, p, t0);
   if (!ok(s)) {
     router_->close(*c);

@@ -77,6 +77,9 @@ std::string range_text(const dict::Range& r, const char* unit) {
   if (r.type == dict::ValueType::Tle) {
     return "two 69-character TLE lines";
   }
+  if (r.type == dict::ValueType::Key) {
+    return "32 bytes";
+  }
   if (r.type == dict::ValueType::F32) {
     char b[96];
     std::snprintf(b, sizeof b, "[%.9g, %.9g]", static_cast<double>(r.fmin), static_cast<double>(r.fmax));
@@ -99,6 +102,8 @@ dict::Value parse_value(const std::string& text, const dict::Range& range, const
     }
   } else if (range.type == dict::ValueType::Tle) {
     throw UsageError(what + ": TLEs are uploaded with 'tle-upload NODE FILE'");
+  } else if (range.type == dict::ValueType::Key) {
+    throw UsageError(what + ": keys are installed with 'rekey NODE NEW_KEY_FILE' (--root-key)");
   } else {
     const long long x = std::strtoll(text.c_str(), &end, 0);
     if (text.empty() || *end != '\0' || errno != 0) {

@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   app.add_flag("--json", o.json, "machine-readable output (one JSON object per result)");
   app.add_option("--timeout", o.timeout_s, "reply timeout [s]")->check(CLI::Range(0.001, 600.0))->capture_default_str();
   app.add_option("--address", o.own_address, "own CSP address (default: the dictionary's ground node)")->check(CLI::Range(0, 31));
+  app.add_option("--key", o.key_file, "session key file: signs every mutating request (counter in FILE.seq)");
+  app.add_option("--root-key", o.root_key_file, "root key file (rekey only)");
 
   std::string node, a1, a2;
   std::vector<std::string> words;
@@ -105,6 +107,18 @@ int main(int argc, char** argv) {
   nodeopt(tle);
   tle->add_option("FILE", a2)->required();
   tle->callback([&] { action = [&](Session& s) { return verb_tle_upload(s, node, a2); }; });
+
+  auto* keygen = app.add_subcommand("keygen", "write a new random key file: keygen FILE [--id N] (no bus)");
+  keygen->add_option("FILE", a2)->required();
+  int key_id = 1;
+  keygen->add_option("--id", key_id, "key id (1..254; 255 = root key)")->check(CLI::Range(1, 255))->capture_default_str();
+  keygen->callback([&] { action = [&](Session& s) { return verb_keygen(s, a2, key_id); }; });
+  auto* rekey = app.add_subcommand("rekey", "install a new session key (REKEY, signed with --root-key): rekey NODE NEW_KEY_FILE");
+  nodeopt(rekey);
+  rekey->add_option("NEW_KEY_FILE", a2)->required();
+  std::uint64_t floor = 0;
+  rekey->add_option("--floor", floor, "replay-counter floor (above any sequence number used before)")->capture_default_str();
+  rekey->callback([&] { action = [&](Session& s) { return verb_rekey(s, node, a2, floor); }; });
 
   // `count` defaults: ping 1; watch 0 (forever) unless given.
   watch->preparse_callback([&](std::size_t) { count = 0; });

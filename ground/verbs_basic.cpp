@@ -116,9 +116,10 @@ int verb_reboot(Session& s, const std::string& node, bool shutdown) {
   const std::uint32_t m = shutdown ? csp::kShutdownMagic : csp::kRebootMagic;
   const std::vector<std::uint8_t> req{static_cast<std::uint8_t>(m >> 24), static_cast<std::uint8_t>(m >> 16),
                                       static_cast<std::uint8_t>(m >> 8), static_cast<std::uint8_t>(m)};
-  csp::Packet unused;
-  // The reboot service never replies: send and wait only briefly.
-  (void)s.client().transact(n.address, csp::port::kReboot, req.data(), req.size(), 0.05, unused);
+  // The reboot service never replies: send and wait only briefly. The ADCS nodes need the
+  // authentication trailer on this port (docs/MODES.md; libcsp's reboot service is open).
+  bool got = false;
+  (void)s.transact(n, csp::port::kReboot, req, Signing::Session, 0.05, &got);
   s.emit({{"node", n.name}, {"sent", shutdown ? "shutdown" : "reboot"}},
          std::string(shutdown ? "shutdown" : "reboot") + " sent to " + n.name + " (no reply expected)");
   return kExitOk;

@@ -10,13 +10,29 @@ namespace adcs::ground {
 namespace {
 
 std::string nack_text(const std::string& what, dict::Reason r, std::uint8_t arg, const dict::CommandSpec* c,
-                      bool remote) {
+                      bool remote, const std::string& node_text = "") {
   std::string t = what + (remote ? ": refused by the node: " : ": invalid: ") + dict::to_string(r);
+  if (!node_text.empty()) {
+    return t + " (" + node_text + ")";  // the node's reason names the state or the range
+  }
   if (c != nullptr && (r == dict::Reason::OutOfRange || r == dict::Reason::BadFormat) && arg < c->n_args) {
     const dict::ArgSpec& a = dict::kArgs[c->first_arg + arg];
     t += std::string(" (argument '") + a.name + "', allowed " + range_text(a.range, a.unit) + ")";
   }
   return t;
+}
+
+std::string reply_text(const csp::Packet& r, std::size_t from) {
+  std::string t;
+  for (std::size_t k = from; k < r.length; ++k) {
+    const char ch = static_cast<char>(r.data[k]);
+    t += (ch >= 0x20 && ch < 0x7F) ? ch : '?';
+  }
+  return t;
+}
+
+Signing signing_of(const dict::CommandSpec& c) {
+  return c.auth == dict::Auth::Open ? Signing::None : c.auth == dict::Auth::Root ? Signing::Root : Signing::Session;
 }
 
 void check_node_accepts(const NodeRef& n, std::uint8_t nodes, const std::string& what) {
@@ -90,13 +106,13 @@ std::vector<dict::Value> run_command(Session& s, const NodeRef& n, const dict::C
     throw UsageError(nack_text(c.name, v.reason, v.arg, &c, false));
   }
   (void)s.check_dictionary(n);
-  const csp::Packet r = s.transact(n, dict::kTelecommandPort, req);
+  const csp::Packet r = s.transact(n, dict::kTelecommandPort, req, signing_of(c));
   if (r.length < 3u || r.data[0] != c.id) {
     throw CommError("protocol", std::string(c.name) + ": malformed reply (" + std::to_string(r.length) + " bytes)");
   }
   const auto reason = static_cast<dict::Reason>(r.data[1]);
   if (reason != dict::Reason::Ok) {
-    throw CommError("nack", nack_text(c.name, reason, r.data[2], &c, true));
+    throw CommError("nack", nack_text(c.name, reason, r.data[2], &c, true, reply_text(r, 3)));
   }
   std::vector<dict::Value> out;
   std::size_t off = 3;
@@ -149,14 +165,18 @@ namespace {
 int param_op(Session& s, const NodeRef& n, std::size_t idx, const std::vector<std::uint8_t>& req, const char* verb) {
   const dict::ParamSpec& p = dict::kParams[idx];
   (void)s.check_dictionary(n);
-  const csp::Packet r = s.transact(n, dict::kParameterPort, req);
+  const csp::Packet r = s.transact(n, dict::kParameterPort, req,
+                                   req[0] == dict::kParamSet ? Signing::Session : Signing::None);
   if (r.length < 3u || r.data[0] != req[0] || r.data[1] != p.id) {
     throw CommError("protocol", std::string(verb) + " " + p.name + ": malformed reply");
   }
   const auto reason = static_cast<dict::Reason>(r.data[2]);
   if (reason != dict::Reason::Ok) {
     std::string t = std::string(verb) + " " + p.name + ": refused by the node: " + dict::to_string(reason);
-    if (reason == dict::Reason::OutOfRange) {
+    const std::string why = reply_text(r, 3);
+    if (!why.empty()) {
+      t += " (" + why + ")";
+    } else if (reason == dict::Reason::OutOfRange) {
       t += " (allowed " + range_text(p.range, p.unit) + ")";
     }
     throw CommError("nack", t);

@@ -345,6 +345,10 @@ void TcDispatcher::tle(const std::uint8_t* lines, TcReply& out) {
   if (r.status != Status::Ok) {
     refuse(out, Reason::Failed, 0);
     text(out, "TLE: ");
+    if (r.field != nullptr && r.field[0] != '\0') {
+      text(out, r.field);
+      text(out, ": ");
+    }
     text(out, r.reason);
     return;
   }

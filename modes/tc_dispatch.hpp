@@ -55,6 +55,7 @@ struct TleUpload {
   Status status = Status::Ok;
   std::uint8_t epoch_year = 0;          //!< two-digit year of the epoch
   std::uint32_t epoch_day_x1e3 = 0;     //!< day of year x 1000
+  const char* field = "";               //!< static name of the offending field (may be empty)
   const char* reason = "";              //!< static text when status != Ok
 };
 

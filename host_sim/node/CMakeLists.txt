@@ -1,7 +1,7 @@
 # Bare CSP node on the host (issue E deliverable 5): ./adcs node. The node core is flight
 # code (the same wiring goes into firmware/); main and the backend glue are host code.
-adcs_flight_library(adcs_node_core node_core.cpp node_services.cpp)
-target_link_libraries(adcs_node_core PUBLIC adcs_can_protocol adcs_fw_common)
+adcs_flight_library(adcs_node_core node_core.cpp node_services.cpp node_target.cpp)
+target_link_libraries(adcs_node_core PUBLIC adcs_can_protocol adcs_fw_common adcs_tc_dispatch adcs_est_sgp4)
 
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(adcs_node node_main.cpp)

@@ -43,18 +43,34 @@ std::size_t NodeSystem::task_list(char* out, std::size_t cap) const {
   return append(out, n, cap, "\n");
 }
 
-NodeCore::NodeCore(hal::CanController& can, const NodeConfig& cfg, const csp::IdentInfo& ident)
+namespace {
+
+modes::ModeConfig base_config(modes::Board b) {
+  modes::ModeConfig c;
+  c.board = b;
+  return c;
+}
+
+}  // namespace
+
+NodeCore::NodeCore(hal::CanController& can, hal::Nvm& nvm, const NodeConfig& cfg, const csp::IdentInfo& ident)
     : cfg_(cfg),
       can_if_(can, {cfg.version, cfg.address}),
       services_(ident, sys_),
-      router_({cfg.version, cfg.address}, can_if_.sink(), &services_) {
+      router_({cfg.version, cfg.address}, can_if_.sink(), &services_),
+      store_(nvm, modes::adcs_record_specs(), modes::kRecCount),
+      mm_(base_config(cfg.board)),
+      auth_(store_, cfg.root_key),
+      target_(store_, st_),
+      tc_(mm_, auth_, target_, cfg.board) {
   sys_.memfree = cfg.memfree;
   sys_.task_names = cfg.task_names;
   services_.set_interface("CAN", &can_if_.counters());
-  st_.reset_params();
-  dict::Value* fw = st_.param(dict::param::kFirmwareVersion);
-  if (fw != nullptr) {
-    fw->i = ident.firmware_version;
+  target_.set_firmware_version(ident.firmware_version);
+  target_.set_rate(cfg.rate);
+  const dict::ParamSpec* gain = dict::find_param(dict::param::kTestGain);
+  if (gain != nullptr) {
+    st_.test_gain = dict::param_default(*gain);
   }
 }
 
@@ -62,20 +78,63 @@ void NodeCore::set_app_counters(const fw::AppCounters* app) { sys_.app = app; }
 
 Request NodeCore::pending_request() const { return sys_.request; }
 
-Status NodeCore::init() {
-  const std::uint8_t ports[4] = {dict::kTelecommandPort, dict::kParameterPort,
-                                 dict::kTelemetryPort, dict::kDumpPort};
-  csp::Socket* socks[4] = {&tc_sock_, &param_sock_, &tlm_sock_, &dump_sock_};
-  for (std::size_t k = 0; k < 4; ++k) {
+const modes::TcCounters& NodeCore::tc_counters() const { return tc_.counters(); }
+
+std::uint8_t NodeCore::key_id() const { return auth_.has_key() ? auth_.key_id() : 0u; }
+
+Status NodeCore::init(std::uint64_t now_us) {
+  const std::uint8_t ports[5] = {dict::kTelecommandPort, dict::kParameterPort, dict::kTelemetryPort,
+                                 dict::kDumpPort, csp::port::kReboot};
+  csp::Socket* socks[5] = {&tc_sock_, &param_sock_, &tlm_sock_, &dump_sock_, &reboot_sock_};
+  for (std::size_t k = 0; k < 5; ++k) {
     const Status s = router_.bind(ports[k], *socks[k]);
     if (!ok(s)) {
       return s;
     }
   }
-  return Status::Ok;
+  const Status st = store_.init();
+  target_.load();
+  auth_.load();
+  mm_ = modes::ModeMachine(modes::to_mode_config(target_.config(), base_config(cfg_.board)));
+  std::uint8_t b[modes::kBootSize]{};
+  modes::ModePersist boot = store_.read(modes::kRecBoot, b, sizeof b) == Status::Ok ? modes::decode_boot(b)
+                                                                                  : modes::ModePersist{};
+  if (store_.state(modes::kRecBoot) == modes::RecordState::DefaultsLoaded) {
+    boot.detumble_started = 1;  // boot record lost: prefer detumbling to another wait (docs/MODES.md)
+  }
+  mm_.power_on(now_us / 1000u, modes::ResetCause::PowerOn, boot);
+  step_modes(now_us);
+  return st;
+}
+
+Status NodeCore::provision_key(std::uint8_t key_id, const std::uint8_t* key) {
+  if (key_id == 0u || key_id == modes::kRootKeyId || key == nullptr) {
+    return Status::InvalidArgument;
+  }
+  modes::KeyRecord k;
+  std::uint8_t kb[modes::kKeyRecSize];
+  if (store_.read(modes::kRecKey, kb, sizeof kb) == Status::Ok) {
+    k = modes::decode_key(kb);
+    if (k.key_set == 1u) {
+      const bool same = k.key_id == key_id && modes::ct_equal(k.key, key, modes::kKeySize);
+      std::memset(kb, 0, sizeof kb);
+      std::memset(k.key, 0, sizeof k.key);
+      return same ? Status::Ok : Status::Busy;
+    }
+  }
+  std::memcpy(k.key, key, modes::kKeySize);
+  k.key_id = key_id;
+  k.key_set = 1;
+  modes::encode(k, kb);
+  std::memset(k.key, 0, sizeof k.key);
+  const Status s = store_.write(modes::kRecKey, kb, sizeof kb);
+  std::memset(kb, 0, sizeof kb);
+  auth_.load();
+  return s;
 }
 
 void NodeCore::step(std::uint64_t now_us) {
+  target_.set_now(now_us);
   csp::Packet p;
   // Bounded: at most kMaxFramesPerPoll frames per poll() and 16 polls per step.
   for (std::size_t k = 0; k < 16; ++k) {
@@ -87,10 +146,12 @@ void NodeCore::step(std::uint64_t now_us) {
     serve_socket(param_sock_, now_us);
     serve_socket(tlm_sock_, now_us);
     serve_socket(dump_sock_, now_us);
+    serve_socket(reboot_sock_, now_us);
   }
   can_if_.tick(now_us);
   router_.tick(now_us);
   sys_.free_buffers = static_cast<std::uint32_t>(can_if_.free_rx_slots());
+  step_modes(now_us);
   if (now_us >= next_sample_us_) {
     next_sample_us_ = now_us + 1000000u;
     if (st_.sample_remaining_s > 0u) {
@@ -100,16 +161,90 @@ void NodeCore::step(std::uint64_t now_us) {
   }
 }
 
+// Mode machine with the node's fixed inputs; boot record persisted when due (bounded rate),
+// one parameter-store record scrubbed per second; events kept for the host log.
+void NodeCore::step_modes(std::uint64_t now_us) {
+  modes::StepInput in;
+  in.t_ms = now_us / 1000u;
+  in.rate = cfg_.rate;
+  in.diag = cfg_.diag;
+  mm_.step(in);
+  if (mm_.persist_due()) {
+    std::uint8_t b[modes::kBootSize];
+    modes::encode(mm_.persist(), b);
+    if (store_.write(modes::kRecBoot, b, sizeof b) == Status::Ok) {
+      mm_.persist_written();
+    }
+  }
+  if (now_us >= next_scrub_us_) {
+    next_scrub_us_ = now_us + 1000000u;
+    (void)store_.scrub_step();
+  }
+  modes::Event e;
+  while (mm_.events().pop(e)) {  // bounded by the queue capacity
+    events_.push(e);
+  }
+}
+
+void NodeCore::start_sample(std::uint64_t now_us) {
+  st_.sample_requested = false;
+  st_.buffers[0].clear();
+  st_.sample_remaining_s = st_.sample_request;
+  if (st_.sample_remaining_s > 0u) {
+    --st_.sample_remaining_s;
+    record_rows(now_us);  // first row now, then one per second
+    next_sample_us_ = now_us + 1000000u;
+  }
+}
+
+// The authenticated header: source, destination, source port (modes::auth_header).
+modes::TcFrame NodeCore::frame(const csp::Packet& req) {
+  modes::auth_header(req.id.src, req.id.dst, req.id.sport, hdr_);
+  modes::TcFrame f;
+  f.header = hdr_;
+  f.header_len = modes::kAuthHeaderSize;
+  f.port = req.id.dport;
+  f.payload = req.data;
+  f.payload_len = req.length;
+  return f;
+}
+
+// CSP reboot/shutdown: authenticated on this node (libcsp's service is open). No reply.
+void NodeCore::handle_reboot(const csp::Packet& req, std::uint64_t now_us) {
+  const modes::SystemRequest r = tc_.reboot(frame(req));
+  if (r == modes::SystemRequest::None) {
+    return;
+  }
+  mm_.power_off(now_us / 1000u);  // commanded: the next boot is not a short one
+  std::uint8_t b[modes::kBootSize];
+  modes::encode(mm_.persist(), b);
+  (void)store_.write(modes::kRecBoot, b, sizeof b);
+  if (r == modes::SystemRequest::Reboot) {
+    sys_.request_reboot();
+  } else {
+    sys_.request_shutdown();
+  }
+}
+
 void NodeCore::serve_socket(csp::Socket& s, std::uint64_t now_us) {
   csp::Packet req;
   while (s.recv(req)) {  // bounded by the socket depth
     csp::Packet reply;
     reply.length = 0;
+    modes::TcReply r;
     switch (req.id.dport) {
-      case dict::kTelecommandPort: handle_command(req, now_us, reply); break;
-      case dict::kParameterPort: handle_param(req, reply); break;
+      case dict::kTelecommandPort: tc_.command(frame(req), now_us / 1000u, r); break;
+      case dict::kParameterPort: tc_.parameter(frame(req), now_us / 1000u, r); break;
       case dict::kTelemetryPort: handle_telemetry(req, now_us, reply); break;
+      case csp::port::kReboot: handle_reboot(req, now_us); break;
       default: handle_dump(req, reply); break;
+    }
+    if (r.len > 0u && r.len <= csp::kMtu) {
+      std::memcpy(reply.data, r.data, r.len);
+      reply.length = static_cast<std::uint16_t>(r.len);
+    }
+    if (st_.sample_requested) {
+      start_sample(now_us);
     }
     if (reply.length > 0u) {
       reply_to(req, reply);

@@ -1,8 +1,11 @@
 // A bare CSP node: CanInterface + Router + Services on one CAN controller, plus the
-// dictionary services (telecommand, parameter, telemetry, dump ports) answered from a small
-// in-node state (node_state.hpp). Flight code: the same wiring goes into firmware/ later.
-//   NodeCore node(can, cfg, ident);  node.init();
-//   every loop pass: node.step(now_us);   // poll, route, serve, housekeeping
+// dictionary services (telecommand, parameter, telemetry, dump ports) and the CSP reboot
+// port, all behind the flight telecommand dispatcher (modes/tc_dispatch.hpp): the mode
+// machine (modes/mode_machine.hpp), the parameter store over an NVM, HMAC-SHA-256
+// authentication with a persisted replay counter. Flight code: the same wiring goes into
+// firmware/ later.
+//   NodeCore node(can, nvm, cfg, ident);  node.init();   (optional: node.provision_key(...))
+//   every loop pass: node.step(now_us);   // poll, route, serve, mode machine, housekeeping
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -14,16 +17,25 @@
 #include "common/core/status.hpp"
 #include "firmware/common/board_app.hpp"
 #include "hal/can.hpp"
+#include "hal/nvm.hpp"
 #include "host_sim/node/node_state.hpp"
+#include "host_sim/node/node_target.hpp"
+#include "modes/mode_machine.hpp"
+#include "modes/param_store.hpp"
+#include "modes/tc_auth.hpp"
+#include "modes/tc_dispatch.hpp"
 
 namespace adcs::node {
 
 struct NodeConfig {
   csp::Version version = csp::Version::V2;
   std::uint16_t address = 0;
-  std::uint8_t board_mask = 0;          //!< dict::NodeSpec::mask of this board
+  modes::Board board = modes::Board::Adcs2;
   const char* task_names = "";          //!< ps text prefix (slot names)
   std::uint32_t (*memfree)() = nullptr; //!< platform free-memory query, nullptr: 0
+  const std::uint8_t* root_key = nullptr;  //!< modes::kKeySize bytes (flash provisioning area), nullptr: none
+  modes::RateInput rate{};              //!< fixed |ω| fed to the mode machine (no sensors here)
+  modes::DiagResult diag = modes::DiagResult::Pass;  //!< what DIAGNOSTICS reports (no devices)
 };
 
 enum class Request : std::uint8_t { None, Reboot, Shutdown };
@@ -46,30 +58,40 @@ class NodeSystem final : public csp::SystemControl {
 
 class NodeCore {
  public:
-  NodeCore(hal::CanController& can, const NodeConfig& cfg, const csp::IdentInfo& ident);
-  [[nodiscard]] Status init();
+  NodeCore(hal::CanController& can, hal::Nvm& nvm, const NodeConfig& cfg, const csp::IdentInfo& ident);
+  /// Bind the ports, load the parameter store, power the mode machine on (t = now_us).
+  [[nodiscard]] Status init(std::uint64_t now_us = 0);
+  /// Integration-time provisioning of the first session key into the EEPROM (docs/MODES.md).
+  /// Ok if written or already this key; Busy if another key is installed (re-key instead).
+  [[nodiscard]] Status provision_key(std::uint8_t key_id, const std::uint8_t* key);
   /// Counters of the board application (control/slow cycles), shown in telemetry and ps.
   // Accessors touching sys_ are out of line: host code (RTTI, UBSan vptr checks) must not
   // access the polymorphic member compiled without RTTI (see can_interface.hpp PacketSink).
   void set_app_counters(const fw::AppCounters* app);
-  /// One pass: drain CAN, route, answer the dictionary ports, tick timeouts, sample buffers.
+  /// One pass: drain CAN, route, dispatch, step the mode machine, persist, sample buffers.
   void step(std::uint64_t now_us);
 
   Request pending_request() const;
   const NodeState& state() const { return st_; }
+  modes::Mode mode() const { return mm_.mode(); }
+  const modes::TcCounters& tc_counters() const;
+  std::uint8_t key_id() const;
+  /// Next mode-machine event for the log (false: none).
+  bool pop_event(modes::Event& e) { return events_.pop(e); }
   const csp::IfCounters& if_counters() const { return can_if_.counters(); }
   const csp::RouterCounters& router_counters() const { return router_.counters(); }
 
  private:
   void serve_socket(csp::Socket& s, std::uint64_t now_us);
   void reply_to(const csp::Packet& req, csp::Packet& reply);
-  void handle_command(const csp::Packet& req, std::uint64_t now_us, csp::Packet& reply);
-  void handle_param(const csp::Packet& req, csp::Packet& reply);
+  modes::TcFrame frame(const csp::Packet& req);
+  void handle_reboot(const csp::Packet& req, std::uint64_t now_us);
   void handle_telemetry(const csp::Packet& req, std::uint64_t now_us, csp::Packet& reply);
   void handle_dump(const csp::Packet& req, csp::Packet& reply);
   std::size_t encode_telemetry(std::size_t index, std::uint64_t now_us, std::uint8_t* out) const;
   void record_rows(std::uint64_t now_us);
-  void execute(const dict::DecodedCommand& d, std::uint64_t now_us, csp::Packet& reply);
+  void step_modes(std::uint64_t now_us);
+  void start_sample(std::uint64_t now_us);
 
   NodeConfig cfg_;
   NodeSystem sys_;
@@ -80,8 +102,17 @@ class NodeCore {
   csp::Socket param_sock_{};
   csp::Socket tlm_sock_{};
   csp::Socket dump_sock_{};
+  csp::Socket reboot_sock_{};
   NodeState st_{};
+  modes::ParamStore store_;
+  modes::ModeMachine mm_;
+  modes::TcAuthenticator auth_;
+  NodeTarget target_;
+  modes::TcDispatcher tc_;
+  modes::ModeMachine::Events events_{};
+  std::uint8_t hdr_[modes::kAuthHeaderSize]{};
   std::uint64_t next_sample_us_ = 0;
+  std::uint64_t next_scrub_us_ = 0;
 };
 
 }  // namespace adcs::node

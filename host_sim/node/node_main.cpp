@@ -1,21 +1,27 @@
 // adcs_node (./adcs node): the host build of a board application as a bare CSP node on a
 // CAN backend (udp:PORT loopback bus or socketcan:IFACE), without physics. Runs the app's
-// 10 Hz / 1 Hz scheduler and answers the standard CSP services and the dictionary ports
-// until SIGINT/SIGTERM (exit 0) or a reboot/shutdown request (exit 0, or re-exec itself
-// with --on-reboot restart). Prints one "adcs_node: ready ..." line on stdout when it
-// listens. Exit 2: usage error or bus could not be opened.
+// 10 Hz / 1 Hz scheduler, the mode machine, the parameter store (--eeprom FILE, else RAM)
+// and the authenticated telecommand dispatcher; answers the standard CSP services and the
+// dictionary ports until SIGINT/SIGTERM (exit 0) or an authenticated reboot/shutdown request
+// (exit 0, or re-exec itself with --on-reboot restart). Prints one "adcs_node: ready ..."
+// line on stdout when it listens; mode transitions go to stderr. Exit 2: usage error, bus
+// could not be opened, or a key file is unusable.
 #include <poll.h>
 #include <sys/sysinfo.h>
 #include <unistd.h>
 
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "can_protocol/dictionary/dictionary_gen.hpp"
 #include "firmware/adcs1/adcs1_app.hpp"
+#include "ground/key_file.hpp"
+#include "hal/host/file_nvm.hpp"
 #include "firmware/adcs2/adcs2_app.hpp"
 #include "hal/host/can/can_backend.hpp"
 #include "hal/host/host_clock.hpp"
@@ -41,7 +47,49 @@ struct Options {
   int version = 2;
   int address = -1;
   std::string on_reboot = "exit";
+  std::string eeprom;         //!< parameter-store image file ("" = RAM, lost at exit)
+  std::string provision_key;  //!< session key file written into a blank EEPROM at start
+  std::string root_key;       //!< root key file (the flash provisioning area of a board)
+  int rate_mdps = -1;         //!< fixed |omega| for the mode machine, -1: no rate
+  std::string diag = "pass";
 };
+
+constexpr std::size_t kEepromPage = 64;
+constexpr std::size_t kEepromPages = 64;  //!< 4 KiB (the parameter store needs 18 pages)
+
+/// RAM EEPROM (erased 0xFF) when no --eeprom file is given.
+class RamNvm final : public adcs::hal::Nvm {
+ public:
+  std::size_t page_size() const override { return kEepromPage; }
+  std::size_t page_count() const override { return kEepromPages; }
+  adcs::Status read(std::size_t off, std::uint8_t* d, std::size_t n) override {
+    if (off + n > sizeof mem_) return adcs::Status::OutOfRange;
+    std::memcpy(d, mem_ + off, n);
+    return adcs::Status::Ok;
+  }
+  adcs::Status write_page(std::size_t off, const std::uint8_t* d, std::size_t n) override {
+    if (off + n > sizeof mem_ || n == 0 || off / kEepromPage != (off + n - 1) / kEepromPage) {
+      return adcs::Status::InvalidArgument;
+    }
+    std::memcpy(mem_ + off, d, n);
+    return adcs::Status::Ok;
+  }
+
+ private:
+  std::uint8_t mem_[kEepromPage * kEepromPages] = {};
+  bool init_ = [this] { std::memset(mem_, 0xFF, sizeof mem_); return true; }();
+};
+
+void print_events(adcs::node::NodeCore& node, const char* name) {
+  adcs::modes::Event e;
+  while (node.pop_event(e)) {
+    if (e.command && e.reject != adcs::modes::Reject::None) {
+      continue;  // refusals are counted in telemetry and answered on the bus
+    }
+    std::fprintf(stderr, "adcs_node: %s t=%.1f s mode %s -> %s (%s)\n", name, static_cast<double>(e.t_ms) / 1000.0,
+                 adcs::modes::to_string(e.from), adcs::modes::to_string(e.to), adcs::modes::to_string(e.cause));
+  }
+}
 
 const adcs::dict::NodeSpec* find_node(const std::string& name) {
   for (const adcs::dict::NodeSpec& n : adcs::dict::kNodes) {
@@ -78,34 +126,70 @@ int run(const Options& o, const adcs::dict::NodeSpec& spec, char** argv) {
   adcs::node::NodeConfig cfg;
   cfg.version = o.version == 1 ? Version::V1 : Version::V2;
   cfg.address = static_cast<std::uint16_t>(o.address >= 0 ? o.address : spec.address);
-  cfg.board_mask = spec.mask;
+  cfg.board = spec.mask == adcs::dict::node::kAdcs1Mask ? adcs::modes::Board::Adcs1 : adcs::modes::Board::Adcs2;
   cfg.task_names = "main loop: csp poll, control 10 Hz, slow 1 Hz";
   cfg.memfree = &host_memfree;
-  adcs::node::NodeCore node(*bus, cfg, ident);
-  if (!adcs::ok(node.init())) {
+  cfg.rate = {o.rate_mdps, o.rate_mdps >= 0};
+  cfg.diag = o.diag == "fail" ? adcs::modes::DiagResult::FailNoWorkingSet : adcs::modes::DiagResult::Pass;
+  adcs::ground::KeyFile root, session;
+  try {
+    if (!o.root_key.empty()) {
+      root = adcs::ground::read_key_file(o.root_key);
+      cfg.root_key = root.key.data();
+    }
+    if (!o.provision_key.empty()) {
+      session = adcs::ground::read_key_file(o.provision_key);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "adcs_node: %s\n", e.what());
+    return 2;
+  }
+  RamNvm ram;
+  std::unique_ptr<adcs::hal::FileNvm> file;
+  if (!o.eeprom.empty()) {
+    file = std::make_unique<adcs::hal::FileNvm>(o.eeprom, kEepromPage, kEepromPages);
+    if (!file->healthy()) {
+      std::fprintf(stderr, "adcs_node: cannot open EEPROM image '%s'\n", o.eeprom.c_str());
+      return 2;
+    }
+  }
+  adcs::hal::Nvm& nvm = file ? static_cast<adcs::hal::Nvm&>(*file) : ram;
+  adcs::node::NodeCore node(*bus, nvm, cfg, ident);
+  const adcs::Status init = node.init(clock.now_us());
+  if (init == adcs::Status::InvalidArgument) {
     std::fprintf(stderr, "adcs_node: cannot bind the dictionary ports\n");
     return 1;
   }
+  if (!o.provision_key.empty()) {
+    const adcs::Status ps = node.provision_key(session.id, session.key.data());
+    if (!adcs::ok(ps)) {
+      std::fprintf(stderr, "adcs_node: key provisioning refused (%s): the EEPROM holds another key; use REKEY\n",
+                   adcs::to_string(ps));
+      return 2;
+    }
+  }
   node.set_app_counters(&app.counters());
-  std::printf("adcs_node: ready board=%s address=%u csp=v%d bus=%s dictionary=0x%08X\n", spec.name,
-              cfg.address, o.version, bus->describe().c_str(), adcs::dict::kDictionaryHash);
+  std::printf("adcs_node: ready board=%s address=%u csp=v%d bus=%s dictionary=0x%08X key_id=%u\n", spec.name,
+              cfg.address, o.version, bus->describe().c_str(), adcs::dict::kDictionaryHash, node.key_id());
   std::fflush(stdout);
   while (g_stop == 0 && node.pending_request() == adcs::node::Request::None) {
     pollfd pfd{bus->fd(), POLLIN, 0};
     (void)::poll(&pfd, 1, 5);  // 5 ms: the 10 Hz slot is released on time, replies are prompt
     node.step(clock.now_us());
     app.poll();
+    print_events(node, spec.name);
   }
   const auto req = node.pending_request();
   const auto& c = node.if_counters();
   std::fprintf(stderr,
                "adcs_node: %s: rx_packets=%u tx_packets=%u rx_frames=%u frame_errors=%u drops=%u "
-               "overflows=%u pool_exhausted=%u control_cycles=%u\n",
+               "overflows=%u pool_exhausted=%u control_cycles=%u tc_accepted=%u tc_rejected=%u auth_refused=%u\n",
                req == adcs::node::Request::Reboot     ? "reboot requested"
                : req == adcs::node::Request::Shutdown ? "shutdown requested"
                                                       : "stopped by signal",
                c.rx_packets, c.tx_packets, c.rx_frames, c.frame_errors, c.drops, c.overflows,
-               c.pool_exhausted, app.counters().control_cycles);
+               c.pool_exhausted, app.counters().control_cycles, node.tc_counters().accepted,
+               node.tc_counters().rejected, node.tc_counters().auth_refused);
   if (req == adcs::node::Request::Reboot && o.on_reboot == "restart") {
     bus.reset();  // free the bus slot before the new image joins
     std::fprintf(stderr, "adcs_node: restarting\n");
@@ -127,6 +211,14 @@ int main(int argc, char** argv) {
   cli.add_option("--address", o.address, "CSP address (default: the dictionary's for the board)")->check(CLI::Range(0, 31));
   cli.add_option("--on-reboot", o.on_reboot, "on a reboot request: exit (status 0) or restart (re-exec)")
       ->check(CLI::IsMember({"exit", "restart"}))->capture_default_str();
+  cli.add_option("--eeprom", o.eeprom, "parameter-store image file (created erased); default: RAM (lost at exit)");
+  cli.add_option("--provision-key", o.provision_key,
+                 "integration-time provisioning: write this session key file into a key-less EEPROM");
+  cli.add_option("--root-key", o.root_key, "root key file (the board's write-protected flash area; enables REKEY)");
+  cli.add_option("--rate-mdps", o.rate_mdps, "fixed angular rate for the mode machine [mdeg/s] (default: no rate)")
+      ->check(CLI::Range(0, 720000));
+  cli.add_option("--diag", o.diag, "DIAGNOSTICS result of this device-less node")
+      ->check(CLI::IsMember({"pass", "fail"}))->capture_default_str();
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,6 @@
-// State a bare CSP node keeps for the dictionary services: the ADCS state variable, the
-// parameter table, the on-board UTC, the last TLE and the housekeeping buffer. Flight code.
-// The real mode logic (issue F) replaces the state variable; values live in RAM only here.
+// RAM state of a bare CSP node besides the mode machine and the parameter store
+// (node_core.hpp): the on-board UTC, the last TLE, SAMPLE and the housekeeping buffer,
+// test_gain. Flight code.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -9,7 +9,6 @@
 
 namespace adcs::node {
 
-inline constexpr std::size_t kNumParams = dict::count_of(dict::kParams);
 inline constexpr std::size_t kNumTelemetry = dict::count_of(dict::kTelemetry);
 inline constexpr std::size_t kNumBuffers = dict::count_of(dict::kBuffers);
 inline constexpr std::size_t kMaxBufferRows = 64;    //!< per buffer
@@ -57,8 +56,6 @@ struct RowRing {
 };
 
 struct NodeState {
-  std::uint8_t state = dict::kInitialState;
-  dict::Value params[kNumParams]{};
   bool time_valid = false;
   std::uint64_t sync_unix_ms = 0;  //!< [ms] UTC at sync_at_us
   std::uint64_t sync_at_us = 0;    //!< [us] uptime of the last TIME_SYNC
@@ -67,26 +64,14 @@ struct NodeState {
   std::uint8_t tle_epoch_year = 0;        //!< two-digit year of the TLE epoch
   std::uint32_t tle_epoch_day_x1e3 = 0;   //!< day of year x 1000
   std::uint32_t sample_remaining_s = 0;   //!< [s] SAMPLE still recording
+  bool sample_requested = false;          //!< SAMPLE accepted, not yet started
+  std::uint16_t sample_request = 0;       //!< [s] its duration
   RowRing buffers[kNumBuffers]{};
-  std::uint32_t commands_accepted = 0;
-  std::uint32_t commands_rejected = 0;
+  dict::Value test_gain{};                //!< test parameter (RAM only; NodeCore sets the default)
 
-  void reset_params() {
-    for (std::size_t k = 0; k < kNumParams; ++k) {
-      params[k] = dict::param_default(dict::kParams[k]);
-    }
-  }
   /// [ms] UTC now, 0 before the first TIME_SYNC.
   std::uint64_t unix_ms(std::uint64_t now_us) const {
     return time_valid ? sync_unix_ms + (now_us - sync_at_us) / 1000u : 0u;
-  }
-  dict::Value* param(std::uint8_t id) {
-    for (std::size_t k = 0; k < kNumParams; ++k) {
-      if (dict::kParams[k].id == id) {
-        return &params[k];
-      }
-    }
-    return nullptr;
   }
 };
 

@@ -21,3 +21,8 @@ endif()
 add_executable(cfp_check cfp_check.cpp)
 adcs_host_flags(cfp_check)
 target_link_libraries(cfp_check PRIVATE adcs_can_protocol)
+
+# Issue F: forged telecommands end to end (adcs_node process + in-process ground client).
+adcs_unit_test(auth_e2e_test SOURCES auth_e2e_test.cpp LIBS adcs_ground_lib adcs_tc_dispatch)
+target_compile_definitions(auth_e2e_test PRIVATE ADCS_NODE_BIN="$<TARGET_FILE:adcs_node>")
+add_dependencies(auth_e2e_test adcs_node)

@@ -1,6 +1,6 @@
 // Cross-process ground/node test on the udp loopback bus: starts adcs_node in the
-// background, runs adcs_ground --json against it and checks the decoded results, for CSP v1
-// and v2. References: the dictionary (hash, ranges, Table H.1 states), the project version
+// background (session key provisioned, root key in its "flash", fixed rate 100 mdeg/s), runs
+// adcs_ground --json --key against it and checks the decoded results, for CSP v1 and v2. References: the dictionary (hash, ranges, Table H.1 states), the project version
 // (CMake PROJECT_VERSION), Vallado's SGP4-VER TLE (epoch 00179.78495062).
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -71,6 +71,11 @@ class GroundCli : public ::testing::TestWithParam<int> {
   void SetUp() override {
     port_ = claim_port(lock_fd_);
     ASSERT_GT(port_, 0) << "no free test bus";
+    key_ = "/tmp/adcs-ground-test-" + std::to_string(port_) + ".key";
+    root_ = "/tmp/adcs-ground-test-" + std::to_string(port_) + ".root";
+    for (const std::string& f : {key_, key_ + ".seq", root_, root_ + ".seq"}) std::remove(f.c_str());
+    ASSERT_EQ(run("keygen " + key_ + " --id 1").rc, 0);
+    ASSERT_EQ(run("keygen " + root_ + " --id 255").rc, 0);
     bus_ = "--bus udp:" + std::to_string(port_) + " --csp-version " + std::to_string(GetParam());
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
@@ -82,7 +87,8 @@ class GroundCli : public ::testing::TestWithParam<int> {
       const std::string bus = "udp:" + std::to_string(port_);
       const std::string ver = std::to_string(GetParam());
       ::execl(ADCS_NODE_BIN, ADCS_NODE_BIN, "--board", "adcs2", "--bus", bus.c_str(), "--csp-version",
-              ver.c_str(), static_cast<char*>(nullptr));
+              ver.c_str(), "--provision-key", key_.c_str(), "--root-key", root_.c_str(), "--rate-mdps", "100",
+              static_cast<char*>(nullptr));
       ::_exit(127);
     }
     ::close(fds[1]);
@@ -114,16 +120,19 @@ class GroundCli : public ::testing::TestWithParam<int> {
       }
       EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << "node exit status " << st;
     }
+    for (const std::string& f : {key_, key_ + ".seq", root_, root_ + ".seq"}) std::remove(f.c_str());
     if (lock_fd_ >= 0) {
       ::close(lock_fd_);  // releases the flock
       lock_fd_ = -1;
     }
   }
 
-  Out ground(const std::string& args) { return run(bus_ + " --json " + args); }
+  Out ground(const std::string& args) { return run(bus_ + " --json --key " + key_ + " " + args); }
+  Out unsigned_ground(const std::string& args) { return run(bus_ + " --json " + args); }
 
   int port_ = 0;
   std::string bus_;
+  std::string key_, root_;
   pid_t pid_ = -1;
   int lock_fd_ = -1;
 };
@@ -189,10 +198,13 @@ TEST_P(GroundCli, AbsentNodeTimesOut) {
 }
 
 TEST_P(GroundCli, StateCheckNacksAndTransitions) {
-  // Initial STANDBY: POINTING needs DETUMBLE (Table H.1) -> NACK, exit 1.
+  // Boot: DIAGNOSTICS (passed) -> IDLE. POINTING needs DETUMBLE (Table H.1) -> NACK, exit 1,
+  // and the reason names the state.
   const Out nack = ground("send adcs2 POINTING");
   EXPECT_EQ(nack.rc, 1);
   EXPECT_EQ(nack.json()["kind"], "nack");
+  EXPECT_NE(nack.json()["error"].get<std::string>().find("state IDLE; accepted in: DETUMBLE"), std::string::npos)
+      << nack.out;
   EXPECT_EQ(ground("send adcs2 DETUMBLE").rc, 0);
   EXPECT_EQ(ground("send adcs2 POINTING").rc, 0);
   const Out w = ground("watch adcs2 --count 1");
@@ -248,7 +260,28 @@ TEST_P(GroundCli, DumpTimeSyncAndTleUpload) {
   std::remove(tle.c_str());
 }
 
-TEST_P(GroundCli, RebootMagicStopsTheNodeCleanly) {
+TEST_P(GroundCli, UnsignedAndReplayedCommandsAreRefusedAndCounted) {
+  const Out r = unsigned_ground("send adcs2 DETUMBLE");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.json()["error"].get<std::string>().find("not authenticated"), std::string::npos) << r.out;
+  // The ground counter set back: the node refuses the reused sequence number as a replay.
+  ASSERT_EQ(ground("send adcs2 DETUMBLE").rc, 0);
+  { std::ofstream f(key_ + ".seq"); f << "0\n"; }
+  const Out rep = ground("send adcs2 STANDBY");
+  EXPECT_EQ(rep.rc, 1);
+  EXPECT_NE(rep.json()["error"].get<std::string>().find("authentication: replay"), std::string::npos) << rep.out;
+  const Out w = ground("watch adcs2 --count 1");
+  ASSERT_EQ(w.rc, 0) << w.out;
+  EXPECT_EQ(w.json()["state_name"], "DETUMBLE");
+  EXPECT_EQ(w.json()["auth_refused"], 2);
+  EXPECT_EQ(w.json()["key_id"], 1);
+  EXPECT_EQ(w.json()["auth_last"], 6);  // modes::AuthResult::Replay
+}
+
+TEST_P(GroundCli, UnsignedRebootIsIgnoredSignedRebootStopsTheNode) {
+  ASSERT_EQ(unsigned_ground("reboot adcs2").rc, 0);  // sent, but refused by the node
+  EXPECT_EQ(ground("ping adcs2").rc, 0);             // still running
+  EXPECT_EQ(ground("watch adcs2 --count 1").json()["auth_refused"], 1);
   ASSERT_EQ(ground("reboot adcs2").rc, 0);
   int st = 0;
   ASSERT_EQ(::waitpid(pid_, &st, 0), pid_);  // the node exits by itself (no kill)

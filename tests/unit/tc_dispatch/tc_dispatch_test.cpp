@@ -244,10 +244,10 @@ TEST(Effects, TleUploadRepliesTheEpochOrTheParserReason) {
   ASSERT_EQ(r.len, 3U + 5U);
   EXPECT_EQ(dict::load_be(r.data + 4, 4), 179784U);
   EXPECT_EQ(std::string(b.target.tle.begin(), b.target.tle.begin() + 69), l1);
-  b.target.tle_result = {Status::OutOfRange, 0, 0, "line2.eccentricity out of range"};
+  b.target.tle_result = {Status::OutOfRange, 0, 0, "line2.eccentricity", "out of range"};
   const TcReply bad = b.send(body);
   EXPECT_EQ(bad.reason, dict::Reason::Failed);
-  EXPECT_EQ(text_of(bad), "TLE: line2.eccentricity out of range");
+  EXPECT_EQ(text_of(bad), "TLE: line2.eccentricity: out of range");
 }
 
 TEST(ParameterPort, GetIsOpenSetIsAuthenticatedRangeAndStateChecked) {

@@ -80,7 +80,7 @@ class FakeTarget final : public TcTarget {
   std::int32_t sample_s = -1;
   std::uint64_t utc_ms = 0;
   std::vector<std::uint8_t> tle;
-  TleUpload tle_result{Status::Ok, 0, 179784, ""};
+  TleUpload tle_result{Status::Ok, 0, 179784, "", ""};
   RateInput w{100, true};
   dict::Value gain{};
 };
