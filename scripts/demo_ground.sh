@@ -9,7 +9,12 @@ demo_ground_session() {
   local out="$ROOT/out/demo/ground-session.txt"
   mkdir -p "$(dirname "$out")"
   step "ground session on $bus: adcs2 node, ping, ident, uptime, stop"
-  "$node" --board adcs2 --bus "$bus" >"$out.node" 2>&1 &
+  # Telecommands are authenticated (docs/MODES.md "Key provisioning"): a fresh demo key,
+  # provisioned into the node's (RAM) EEPROM at start, signs the ground's mutating commands.
+  local key="$ROOT/out/demo/demo.key"
+  rm -f "$key" "$key.seq"
+  "$ground" keygen "$key" --id 1 >/dev/null || return 1
+  "$node" --board adcs2 --bus "$bus" --provision-key "$key" >"$out.node" 2>&1 &
   local npid=$! i=0 rc=0
   while ! grep -q "adcs_node: ready" "$out.node" 2>/dev/null && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
   {
@@ -17,7 +22,7 @@ demo_ground_session() {
     "$ground" --bus "$bus" ping --count 3 adcs2 &&
     "$ground" --bus "$bus" ident adcs2 &&
     "$ground" --bus "$bus" uptime adcs2 &&
-    "$ground" --bus "$bus" send adcs2 DETUMBLE &&
+    "$ground" --bus "$bus" --key "$key" send adcs2 DETUMBLE &&
     "$ground" --bus "$bus" watch --count 1 adcs2 | tail -n +2
   } 2>&1 | tee "$out" || rc=1
   kill -TERM "$npid" 2>/dev/null
