@@ -45,6 +45,8 @@ Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
   cfg_.tle_line2 = nullptr;
   gyro_ = drivers::AnalogGyro(adc, cfg.gyro);
   sun_panels_ = drivers::SunPanels(adc, cfg.sun);
+  adc_ = adc;
+  est::sun::tilted_normals(cfg.tilted.tilt_rad, cell_n_B_);
   igrf_day_ = -1.0;
   gyro_sum_.setZero();
   gyro_n_ = 0;
@@ -91,6 +93,23 @@ bool EstimationTask::models(TimeUs now_us) {
   return true;
 }
 
+bool EstimationTask::tilted_cosines(const drivers::SunPanelsSample& p, float (&c)[est::sun::kTiltedCells]) {
+  // Seed 000 §5.4 cell order n1..n12 on faces +x +x +y +y +z +z −x −x −y −y −z −z.
+  static constexpr int kFace[est::sun::kTiltedCells] = {0, 0, 2, 2, 4, 4, 1, 1, 3, 3, 5, 5};
+  const float vref = float(adc_->reference_uV()) * 1e-6f;
+  const float full = float((1u << adc_->resolution_bits()) - 1u);
+  for (int k = 0; k < est::sun::kTiltedCells; ++k) {
+    std::uint16_t counts = 0;
+    if (!ok(adc_->read(std::uint8_t(cfg_.cell_channel0 + k), counts))) return false;
+    const float i_A = float(counts) * vref / full / cfg_.cell_V_per_A;
+    const float t_C = std::isfinite(p.t_C[kFace[k]]) ? p.t_C[kFace[k]] : cfg_.cell_cal.t_ref_C;
+    const est::sun::NormalisedCurrent n = est::sun::normalise_current(cfg_.cell_cal, i_A, t_C, est::sun::TempModel::Proportional);
+    if (n.saturated) return false;
+    c[k] = n.c;
+  }
+  return true;
+}
+
 void EstimationTask::measure_sun(TimeUs now_us) {
   sun_.valid = false;
   sun_.t_us = now_us;
@@ -107,7 +126,22 @@ void EstimationTask::measure_sun(TimeUs now_us) {
   }
   float c[est::sun::kFaces];
   (void)est::sun::normalise_faces(cal, p.value.i_A, t_C, est::sun::TempModel::Proportional, c);
-  if (cfg_.albedo_compensation && ukf_.initialised() && out_.valid) {
+  if (cfg_.tilted_cells) {
+    float ct[est::sun::kTiltedCells];
+    if (adc_ == nullptr || !tilted_cosines(p.value, ct)) {
+      tm_.sun_flag = std::uint8_t(est::sun::SunFlag::Saturated);
+      return;
+    }
+    if (cfg_.albedo_compensation && ukf_.initialised() && out_.valid) {
+      est::sun::AlbedoInputs ai;
+      ai.r_N_km = r_N_km_;
+      ai.sHat_N = sun_N_;
+      ai.q_BN = out_.value.q_BN;
+      sun_ = est::sun::stamp(est::sun::sun_tilted_compensated(cfg_.tilted, cell_n_B_, cfg_.albedo, ct, ai, 1), now_us);
+    } else {
+      sun_ = est::sun::stamp(est::sun::sun_tilted(cfg_.tilted, cell_n_B_, ct), now_us);
+    }
+  } else if (cfg_.albedo_compensation && ukf_.initialised() && out_.valid) {
     // Onboard Earth-albedo compensation (estimation/sunsensor/albedo_pipeline.hpp) with the
     // present attitude estimate: predict, subtract, solve, re-align, once.
     est::sun::AlbedoInputs ai;

@@ -26,6 +26,7 @@
 #include "estimation/sgp4/sgp4.hpp"
 #include "estimation/sunsensor/albedo_onboard.hpp"
 #include "estimation/sunsensor/six_face_sun.hpp"
+#include "estimation/sunsensor/tilted_cell_sun.hpp"
 #include "estimation/time/calendar.hpp"
 #include "firmware/common/detumble_chain.hpp"
 
@@ -59,6 +60,14 @@ struct EstimationConfig {
   //! the photodiode noise; the six-face rule's 85° cut and the albedo residual add biased
   //! errors of several degrees (sim p95 4.7°), so the sun is weighted down.
   float sun_sigma_rad = 0.0581f;
+  //! Sun source: false = the six photodiodes (seed 001 §3.1.3, default); true = the twelve
+  //! tilted cells (seed 000 §5.4, Grubin + least squares) on ADC channels cell_channel0 + k,
+  //! V = I · cell_V_per_A, temperature of the cell's face from the sun-panel driver.
+  bool tilted_cells = false;
+  std::uint8_t cell_channel0 = 9;
+  float cell_V_per_A = 20.0f;             //!< [V/A] cell current amplifier (host_sim sim_board.hpp)
+  est::sun::ChannelCal cell_cal{121.4e-3f, 0.0f, 7.705e-5f, 28.0f, 0.165f};  //!< seed 000 Table 7
+  est::sun::TiltedConfig tilted{};
   bool albedo_compensation = true;        //!< sun vector with the onboard albedo model once the UKF runs
   est::sun::AlbedoConfig albedo{};
   bool gyro_propagation = false;          //!< ukf_tuning.hpp: dynamics (false) or gyro-driven
@@ -113,6 +122,7 @@ class EstimationTask {
  private:
   bool models(TimeUs now_us);
   void measure_sun(TimeUs now_us);
+  bool tilted_cosines(const drivers::SunPanelsSample& p, float (&c)[est::sun::kTiltedCells]);
 
   EstimationConfig cfg_{};
   bool configured_ = false;
@@ -126,6 +136,8 @@ class EstimationTask {
   int gyro_n_ = 0;
   math::Vec3f sun_N_ = math::Vec3f::UnitX(), b_N_nT_ = math::Vec3f::Zero();
   math::Vec3f r_N_km_ = math::Vec3f::Zero();
+  math::Vec3f cell_n_B_[est::sun::kTiltedCells];
+  hal::Adc* adc_ = nullptr;
   bool eclipse_ = false;
   TimeUs last_mag_t_us_ = 0;
   TimeUs last_step_us_ = 0;

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "estimation/time/leap_seconds.hpp"
 #include "host_sim/devices/sim_board.hpp"
@@ -45,8 +43,7 @@ Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Sce
   const Result<int> leap = est::tai_minus_utc_s(cal);
   c.tai_minus_utc_s = leap.ok() ? leap.value() : 37;
   c.magnet_B = sc.spacecraft.permanent_magnet_B.cast<float>();
-  c.inertia_B = sc.spacecraft.inertia_B.cast<float>();
-  if (const char* e = std::getenv("ADCS_SUN_SIGMA")) c.sun_sigma_rad = float(std::atof(e));  // nominal (the truth has inertia_error)
+  c.inertia_B = sc.spacecraft.inertia_B.cast<float>();  // nominal (the truth has inertia_error)
   return task.configure(c, &board.adc());
 }
 
@@ -58,10 +55,6 @@ void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3
   if (sun.valid && illumination > 0.5 && sun.t_us != last_est_us_ && std::fabs(sun.t_us * 1e-6 - t) < 0.2) {
     sun_err_deg_.push_back(kDeg * std::atan2(sun.value.s_B.cast<double>().cross(sun_B).norm(),
                                              sun.value.s_B.cast<double>().dot(sun_B)));
-    if (std::getenv("ADCS_SUN_DEBUG") != nullptr && sun_err_deg_.back() > 10.0) {
-      std::fprintf(stderr, "sun t %.1f err %.1f ill %.2f meas (%.3f %.3f %.3f) true (%.3f %.3f %.3f) nlit %d\n", t, sun_err_deg_.back(),
-                   illumination, sun.value.s_B.x(), sun.value.s_B.y(), sun.value.s_B.z(), sun_B.x(), sun_B.y(), sun_B.z(), sun.value.n_lit);
-    }
   }
   const auto& o = est.output();
   if (!o.valid) {
@@ -71,6 +64,7 @@ void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3
   if (o.t_us == last_est_us_) return;  // one sample per new estimate
   last_est_us_ = o.t_us;
   ++valid_;
+  if (!any_valid_) first_valid_t_ = t;
   any_valid_ = true;
   const double lag = t - static_cast<double>(o.t_us) * 1e-6;  // ≤ 0.1 s
   const math::Quatd q_est = math::propagate(o.value.q_BN.cast<double>(), o.value.omega_BN_B.cast<double>(), lag);
@@ -81,19 +75,13 @@ void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3
   s.rate_deg_s = kDeg * (o.value.omega_BN_B.cast<double>() - omega_BN_B).norm();
   s.sunlit = illumination >= 0.5;
   if (s.ang_deg >= 5.0) last_bad_t_ = t;
-  if (std::getenv("ADCS_ATT_DEBUG") != nullptr && (valid_ % 50) == 1) {
-    const auto& tm = est.telemetry();
-    std::fprintf(stderr, "t %.1f ang %.2f rate_err %.3f sunlit %d sun_ok %d sun_err %.1f blocks %d bg %.3f %.3f %.3f bm %.0f %.0f %.0f sig %.2f\n", t, s.ang_deg,
-                 s.rate_deg_s, int(s.sunlit), int(sun.valid), sun_err_deg_.empty() ? -1.0 : sun_err_deg_.back(), tm.blocks,
-                 tm.gyro_bias_B.x() * kDeg, tm.gyro_bias_B.y() * kDeg, tm.gyro_bias_B.z() * kDeg, tm.mag_bias_B_nT.x(),
-                 tm.mag_bias_B_nT.y(), tm.mag_bias_B_nT.z(), o.value.sigma_att_rad * kDeg);
-  }
   samples_.push_back(s);
 }
 
 void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
   const bool conv = any_valid_ && !samples_.empty() && samples_.back().ang_deg < 5.0;
   j["convergence_time_s"] = conv ? nlohmann::ordered_json(last_bad_t_) : nlohmann::ordered_json(nullptr);
+  j["estimate_first_valid_s"] = any_valid_ ? nlohmann::ordered_json(first_valid_t_) : nlohmann::ordered_json(nullptr);
   std::vector<double> sunlit, eclipse, rate, w1, e_sun, e_ecl;
   for (const Sample& s : samples_) {
     if (s.t <= 1000.0) w1.push_back(s.euler_deg);

@@ -5,6 +5,7 @@
 // time with its own rate (q propagated over ≤ 0.1 s) and compared with the truth quaternion:
 // error = rotation angle of q_est ⊗ q_true⁻¹.
 //   convergence_time_s     first time after which the error stays < 5° to the end (null: never)
+//   estimate_first_valid_s time of the first valid estimate (Wahba needs the Sun: not in eclipse)
 //   attitude_error_deg     {sunlit, eclipse}: {max, p95, rms} after convergence (eclipse:
 //                          truth illumination < 0.5)
 //   euler_error_max_deg    largest |1-2-3 Euler angle| of the error per seed Table 6.2 window:
@@ -51,6 +52,7 @@ class AttitudeMetrics {
   std::vector<double> sun_err_deg_;
   double last_bad_t_ = 0.0;  // [s] last time the error was ≥ 5° (or no valid estimate)
   bool any_valid_ = false;
+  double first_valid_t_ = 0.0;  // [s] first valid estimate (the filter initialised)
   std::size_t updates_ = 0, valid_ = 0;
   TimeUs last_est_us_ = 0;
   fw::EstimationTelemetry last_tm_{};
