@@ -37,6 +37,7 @@ void Adcs2App::poll_at(TimeUs now) {
 void Adcs2App::control_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs2App*>(self);
   ++app->core_.counters().control_cycles;
+  app->est_.sample_gyro(now_us);  // 10 Hz gyro into the 1 Hz estimation (issue G)
   if (app->chain_.enabled()) {
     app->arb_.claim();  // before the first coil write of the period
   }
@@ -50,6 +51,7 @@ void Adcs2App::estimation_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs2App*>(self);
   ++app->core_.counters().slow_cycles;
   app->chain_.housekeeping(now_us);
+  app->est_.step(now_us, app->chain_.telemetry());  // issue G: SGP4/IGRF/Sun + Wahba/UKF
 }
 
 }  // namespace adcs::fw

@@ -11,6 +11,7 @@
 #include "firmware/common/board_hardware.hpp"
 #include "firmware/common/detumble_chain.hpp"
 #include "firmware/common/null_hal.hpp"
+#include "firmware/adcs2/estimation_task.hpp"
 
 namespace adcs::fw {
 
@@ -34,6 +35,10 @@ class Adcs2App {
   const DetumbleTelemetry& telemetry() const { return chain_.telemetry(); }
   const Chain& detumble() const { return chain_; }
   bool arbitration_held() const { return arb_.held(); }
+  /// Attitude estimation (issue G): configure() it with the TLE/epoch and the ADC; runs in
+  /// the 1 Hz slot (gyro sampled in the 10 Hz slot) once configured.
+  EstimationTask& estimation() { return est_; }
+  const EstimationTask& estimation() const { return est_; }
 
  private:
   static void control_slot(void* self, TimeUs now_us);
@@ -44,6 +49,7 @@ class Adcs2App {
   drivers::ArbitrationOwner arb_;
   Chain chain_;
   BoardApp core_;
+  EstimationTask est_;
 };
 
 }  // namespace adcs::fw

@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(adcs_sim_runner STATIC
   firmware_node.cpp
   detumble_metrics.cpp
+  attitude_metrics.cpp
   csv_log.cpp
   runner.cpp
 )

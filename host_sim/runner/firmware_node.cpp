@@ -1,6 +1,7 @@
 #include "host_sim/runner/firmware_node.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 
 #include "firmware/adcs1/adcs1_app.hpp"
 #include "firmware/adcs2/adcs2_app.hpp"
@@ -41,6 +42,10 @@ class Node final : public FirmwareNode {
   const fw::DetumbleTelemetry& telemetry() const override { return app_.telemetry(); }
   double board_power_mW() const override { return power_mW_; }
   std::uint32_t control_cycles() const override { return app_.counters().control_cycles; }
+  fw::EstimationTask* estimation() override {  // issue G (ADCS2 only)
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) return &app_.estimation();
+    return nullptr;
+  }
 
  private:
   const char* name_;

@@ -9,6 +9,7 @@
 
 #include "common/core/stamped.hpp"
 #include "drivers/hbridge/hbridge.hpp"
+#include "firmware/adcs2/estimation_task.hpp"
 #include "firmware/common/detumble_chain.hpp"
 #include "host_sim/devices/device_truth.hpp"
 #include "host_sim/devices/sim_actuators.hpp"
@@ -34,6 +35,8 @@ class FirmwareNode {
   /// [mW] board electronics power (processor, transceiver, sensors), not the coils.
   virtual double board_power_mW() const = 0;
   virtual std::uint32_t control_cycles() const = 0;
+  /// ADCS2 attitude estimation task (issue G); nullptr on ADCS1 or while unpowered.
+  virtual fw::EstimationTask* estimation() { return nullptr; }
 };
 
 /// SimBoard configuration of a board from the scenario's sensor errors; seed per board.

@@ -15,8 +15,11 @@
 
 #include "host_sim/env/environment_model.hpp"
 #include "host_sim/runner/csv_log.hpp"
+#include "host_sim/runner/attitude_metrics.hpp"
 #include "host_sim/runner/detumble_metrics.hpp"
+#include "host_sim/runner/fault_injector.hpp"
 #include "host_sim/runner/firmware_node.hpp"
+#include "host_sim/runner/mode_metrics.hpp"
 #include "host_sim/truth/disturbances.hpp"
 #include "host_sim/truth/rigid_body.hpp"
 
@@ -211,6 +214,12 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   std::vector<std::unique_ptr<FirmwareNode>> nodes;
   for (const std::string& b : sc.boards) nodes.push_back(make_firmware_node(b, sc, actuators));
   PeriodStepper stepper(sc, inertia, actuators, nodes);
+  FaultInjector faults(sc.faults, sc.boards);  // issue F: [[faults]] at t_s
+  ModeMetrics mode_metrics;
+  AttitudeMetrics attitude;  // issue G: ADCS2 estimation task vs truth
+  for (auto& n : nodes)
+    if (fw::EstimationTask* e = n->estimation())
+      if (!ok(configure_estimation(*e, n->board(), sc, envm))) throw std::runtime_error("estimation: TLE refused");
 
   std::unique_ptr<CsvLog> log;
   if (!opt.out_dir.empty() && opt.write_log) log = std::make_unique<CsvLog>(opt.out_dir + "/log.csv");
@@ -238,10 +247,17 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     const math::Vec3d b0_B = math::rotate(x.q_BN, es.env.b_N);
     math::Vec3d m_avg;
     double p_avg = 0.0;
+    faults.apply(static_cast<TimeUs>(k) * kPeriodUs, nodes);
     stepper.run(k, x, es, tau_dist, tot, m_avg, p_avg);
+    mode_metrics.update(nodes);
     detumble.update(t, dt, omega0, b0_B, p_avg,
                     nodes.empty() || std::strcmp(nodes.front()->mode(), "detumble") == 0);
     if (!nodes.empty() && !nodes.front()->telemetry().detumbled) tot.fw_settled_s = t + dt;
+    for (auto& n : nodes)
+      if (const fw::EstimationTask* e = n->estimation()) {
+        attitude.update(t + dt, x.q_BN, x.omega_BN_B, math::rotate(x.q_BN, es.env.sun_N), es.env.illumination, *e);
+        break;
+      }
 
     if (log_now) {
       row.m_B = m_avg;
@@ -286,10 +302,12 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   j["max_altitude_km"] = tot.max_alt * 1e-3;
   detumble.coil_current(tot.max_coil_current_A);
   detumble.write(j, t_end);
+  if (attitude.any()) attitude.write(j);
   // firmware: time from which the first board's detumbled flag stayed set, null if not set
   const bool fw_done = !nodes.empty() && nodes.front()->telemetry().detumbled;
   j["fw_detumbled_time_s"] = fw_done ? nlohmann::ordered_json(tot.fw_settled_s) : nlohmann::ordered_json(nullptr);
   j["final_mode"] = nodes.empty() ? "none" : nodes.front()->mode();
+  mode_metrics.write(j, nodes);  // issue F: mode_timeline, time_to_detumble_start_s, faults_detected
   nlohmann::ordered_json run;
   run["scenario"] = sc.name;
   run["file"] = sc.file;
@@ -304,6 +322,7 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     fw[n->name()] = {{"control_cycles", n->control_cycles()},
                      {"detumbled", n->telemetry().detumbled},
                      {"mode", n->mode()}};
+    ModeMetrics::write_board(fw[n->name()], *n);
   }
   run["firmware"] = fw;
   j["run"] = run;
