@@ -6,6 +6,8 @@
 //   bdot_step        : Bdot<S>::step() (designed preset: k/|B|² gain, one division)
 //   bdot_scale       : scale<S>() dipole -> duty
 //   bdot_chain       : all of the above (one control period, excluding I2C/PWM transfers)
+//   bdot_*_step_fast : decode_vote + step() in the fast-tumble branch (field turning ~0.3 rad
+//                      per sample: cross-product Ḃ, no outlier window / SVF)
 // Inputs: a field that moves by a few counts per call (integer triangle waves, no float on
 // ADCS1), so the filter, outlier and gain paths all run; time advances 100 ms per call.
 #include <cstdint>
@@ -37,6 +39,7 @@ struct ChainCtx {
   std::uint8_t bytes[2][6] = {};
   TimeUs t_us = 0;
   std::uint32_t k = 0;
+  bool fast = false;  //!< inputs of a fast tumble (large steps every sample)
 };
 
 /// Triangle wave of amplitude a counts, period 4a calls.
@@ -54,7 +57,11 @@ void put_be16(std::uint8_t* p, std::int32_t v) {
 template <class S>
 void make_bytes(ChainCtx<S>& c) {
   ++c.k;
-  const std::int32_t v[3] = {200 + tri(c.k, 60), -50 + tri(c.k + 17, 45), 300 + tri(c.k + 5, 30)};
+  // fast: ~100 counts (10 uT) per axis and sample on a ~300-count field (≈ 0.3 rad/sample)
+  const std::uint32_t s = c.fast ? 100U : 1U;
+  const std::int32_t v[3] = {200 + tri(s * c.k, 60 * static_cast<std::int32_t>(s > 1 ? 5 : 1)),
+                             -50 + tri(s * (c.k + 17), 45 * static_cast<std::int32_t>(s > 1 ? 5 : 1)),
+                             300 + tri(s * (c.k + 5), 30)};
   for (int u = 0; u < 2; ++u) {
     for (int i = 0; i < 3; ++i) {
       put_be16(&c.bytes[u][2 * i], v[i] + u);  // unit B one count off: they agree
@@ -130,6 +137,22 @@ void k_chain(void* ctx) {
 }
 
 template <class S>
+void run_fast_step(TargetBench& b, const char* name) {
+  static ChainCtx<S> c;
+  c.fast = true;
+  if (c.bdot.configure(ChainCtx<S>::kCfg) != Status::Ok) {
+    return;
+  }
+  for (int i = 0; i < 8; ++i) {  // enter the fast branch (4 large steps in a row) before timing
+    k_step<S>(&c);
+  }
+  if (!c.out.fast_tumble) {
+    return;  // not in the branch: no number rather than a wrong one
+  }
+  b.run({name, &k_step<S>, &c, 200});
+}
+
+template <class S>
 void run_chain(TargetBench& b, const char* const names[5]) {
   static ChainCtx<S> c;  // static: too large for the ADCS1 stack
   if (c.bdot.configure(ChainCtx<S>::kCfg) != Status::Ok) {
@@ -150,10 +173,12 @@ void run_bdot_kernels(TargetBench& b) {
   static const char* const kFixed[5] = {"bdot_q_inputs", "bdot_q_decode_vote", "bdot_q_decode_vote_step",
                                         "bdot_q_scale", "bdot_q_chain"};
   run_chain<cb::QB>(b, kFixed);
+  run_fast_step<cb::QB>(b, "bdot_q_decode_vote_step_fast");
 #if defined(ADCS_BOARD_ADCS2)
   static const char* const kFloat[5] = {"bdot_f_inputs", "bdot_f_decode_vote", "bdot_f_decode_vote_step",
                                         "bdot_f_scale", "bdot_f_chain"};
   run_chain<float>(b, kFloat);
+  run_fast_step<float>(b, "bdot_f_decode_vote_step_fast");
 #endif
 }
 

@@ -57,7 +57,7 @@ struct ScalingConfig {
   std::uint16_t duty_mid = 5000;  //!< [1/10000] duty for 0 V
   Real t_default_C{};     //!< [°C] coil temperature used without a valid measurement (30)
   std::uint32_t period_us = 100000;   //!< [us] control / actuation period
-  std::uint32_t discharge_us = 335;   //!< [us] coil discharge before sampling (Table 3.8)
+  std::uint32_t discharge_us = 1000;  //!< [us] coil discharge before sampling (docs/BDOT.md)
 
   /// Seed values (Tables 3.8, 3.10, §7.3): see the definition for the derivations.
   static constexpr ScalingConfig seed();

@@ -90,8 +90,17 @@ TEST(Scaling, MeasurementWindowTable38) {
   EXPECT_EQ(cmd.period_us, 100000U);
   EXPECT_EQ(cmd.on_per_10k, 8800);        // Table 3.8: 88 % on-time
   EXPECT_EQ(cmd.on_time_us, 88000U);
-  EXPECT_EQ(cmd.measure_start_us, 88335U);  // after the 0.33481 ms discharge
-  EXPECT_EQ(cmd.measure_window_us, 11665U);  // Table 3.8: 11.67 ms available
+  EXPECT_EQ(cmd.measure_start_us, 89000U);  // after a 1 ms discharge
+  EXPECT_EQ(cmd.measure_window_us, 11000U);
+  // Table 3.8: 99 % discharge in 0.33481 ms at 85 °C (its R) -> τ_85 = 0.33481 ms / ln 100.
+  // τ = L/R grows as R falls: at −40 °C the 1 ms wait must still leave < 0.1 % of the current.
+  const double alpha = 3.93e-3;
+  const double tau85_us = 334.81 / std::log(100.0);
+  const double tau_m40_us = tau85_us * (1 + alpha * (358.15 - 293)) / (1 + alpha * (233.15 - 293));
+  const double settle_us = static_cast<double>(cmd.measure_start_us - cmd.on_time_us);
+  EXPECT_LT(std::exp(-settle_us / tau_m40_us), 1e-3);
+  EXPECT_GT(std::exp(-334.81 / (tau85_us * (1 + alpha * (358.15 - 293)) / (1 + alpha * (248.15 - 293)))), 0.04)
+      << "the seed's 0.335 ms leaves > 4 % at -25 degC (why we wait longer)";
 }
 
 TEST(Scaling, FixedMatchesFloatWithinOneCount) {

@@ -55,8 +55,8 @@ TEST(Hbridge, TakesTheCoilCommandOfControlBdot) {
   EXPECT_EQ(d.driver_enable_mask, cmd.driver_enable_mask);
   EXPECT_EQ(d.period_us, 100000U);
   EXPECT_EQ(d.on_time_us, 88000U);
-  EXPECT_EQ(d.measure_start_us, 88335U);
-  EXPECT_EQ(d.measure_window_us, 11665U);
+  EXPECT_EQ(d.measure_start_us, 89000U);
+  EXPECT_EQ(d.measure_window_us, 11000U);
   Rig r;
   HbridgeDriver hb(r.out());
   hb.init();
