@@ -53,6 +53,11 @@ void ModeMetrics::write_board(nlohmann::ordered_json& fw, const FirmwareNode& n)
   fw["resets"] = n.resets();
   fw["watchdog_resets"] = n.watchdog_resets();
   fw["faults_detected"] = n.faults_detected();
+  nlohmann::ordered_json f = nlohmann::ordered_json::array();
+  for (const FdiRecord& r : n.fdi_events()) {
+    f.push_back({r.t_s, static_cast<int>(r.event.kind), r.event.unit, r.event.detail});
+  }
+  fw["fdi_events"] = f;  // [t_s, kind (modes::FdiEventKind), unit/driver, detail]
   if (const fw::ModeCore* c = n.mode_core()) {
     fw["boot_count"] = c->persist().boot_count;
     fw["last_reset_cause"] = c->persist().last_reset_cause;

@@ -9,7 +9,10 @@
 //   coils_double_driven_periods  control periods in which both boards commanded their coil
 //                              drivers on at overlapping times (must be 0: §3.5.2 arbitration)
 // and per board in run.firmware.<board>: mode_timeline, resets, watchdog_resets,
-// faults_detected, boot_count, last_reset_cause.
+// faults_detected, fdi_events ([t_s, kind, unit, detail]: modes::FdiEventKind 0 MagFault,
+// 1 GyroFault, 2 CoilFault, 3 MagSwitched (detail = new unit, 255 none), 4 DriverSwitched,
+// 5 GroundOverride; detail of a fault = modes::SensorFault/CoilFault), boot_count,
+// last_reset_cause (modes::ResetCause).
 #pragma once
 #include <memory>
 #include <vector>

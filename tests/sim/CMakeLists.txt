@@ -9,6 +9,9 @@ target_compile_definitions(sim_scenario_test PRIVATE
 target_include_directories(sim_scenario_test PRIVATE ${PROJECT_SOURCE_DIR})
 adcs_unit_test(sim_env_test SOURCES sim_env_test.cpp LIBS adcs_sim_env)
 adcs_unit_test(sim_config_test SOURCES sim_config_test.cpp LIBS adcs_sim_scenario)
+# Issue F: cold boot / resets / faults through the runner in-process (tests/sim/sim_boot_test.cpp).
+adcs_unit_test(sim_boot_test SOURCES sim_boot_test.cpp LIBS adcs_sim_runner)
+target_include_directories(sim_boot_test PRIVATE ${PROJECT_SOURCE_DIR})
 # Issue G: attitude estimation on ADCS2 through the runner in-process (estimation.toml).
 adcs_unit_test(sim_estimation_test SOURCES sim_estimation_test.cpp LIBS adcs_sim_runner)
 target_include_directories(sim_estimation_test PRIVATE ${PROJECT_SOURCE_DIR})
