@@ -2,18 +2,21 @@
 
 namespace adcs::fw {
 
-Adcs2App::Adcs2App(const BoardHardware& hw)
-    : clock_(hw.clock), arb_(hw.arbitration), chain_(hw), core_(hw.clock, {"estimation", &control_slot, &estimation_slot, this}) {
-  chain_.set_enabled(true);
-}
+Adcs2App::Adcs2App(const BoardHardware& hw, const ModeHardware& mh)
+    : clock_(hw.clock),
+      arb_(hw.arbitration),
+      chain_(hw),
+      modes_(modes::Board::Adcs2, mh),
+      core_(hw.clock, {"estimation", &control_slot, &estimation_slot, this}),
+      watchdog_(mh.watchdog) {}
 
-Adcs2App::Adcs2App(hal::Clock& clock)
+Adcs2App::Adcs2App(hal::Clock& clock, const ModeHardware& mh)
     : clock_(clock),
       arb_(null_.arbitration),
       chain_(null_.hardware(clock)),
-      core_(clock, {"estimation", &control_slot, &estimation_slot, this}) {
-  chain_.set_enabled(true);
-}
+      modes_(modes::Board::Adcs2, mh),
+      core_(clock, {"estimation", &control_slot, &estimation_slot, this}),
+      watchdog_(mh.watchdog) {}
 
 Status Adcs2App::init() {
   arb_.release();
@@ -21,11 +24,13 @@ Status Adcs2App::init() {
   if (!ok(s)) {
     return s;
   }
+  (void)modes_.init(clock_.now_us());  // a failed store leaves defaults (init_status())
+  core_.set_watchdog(watchdog_);
   return core_.init();
 }
 
 void Adcs2App::set_detumble_enabled(bool on) {
-  chain_.set_enabled(on);
+  detumble_permit_ = on;
   // Lowered at the next control slot, after the coils are off (see control_slot).
 }
 
@@ -38,13 +43,26 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs2App*>(self);
   ++app->core_.counters().control_cycles;
   app->est_.sample_gyro(now_us);  // 10 Hz gyro into the 1 Hz estimation (issue G)
+  const ModeDecision d = app->modes_.decide();  // Table 3.11 for the present mode
+  app->chain_.set_enabled(d.detumble && app->detumble_permit_);
+  // Raise the line one period before driving: ADCS1 reads it at its next control slot, so
+  // the two boards never command the coils in the same period (§3.5.2, issue F acceptance).
+  const bool held_before = app->arb_.held();
   if (app->chain_.enabled()) {
     app->arb_.claim();  // before the first coil write of the period
   }
-  app->chain_.control(now_us, true);
+  if (d.sample_mag) {
+    app->chain_.set_unit_mask(d.mag_unit_mask);
+    app->chain_.control(now_us, held_before);
+    app->modes_.mag_samples(app->chain_.unit_sample(0), app->chain_.unit_sample(1), app->chain_.lsb_nT());
+  } else {
+    app->chain_.idle();
+  }
   if (!app->chain_.enabled() && app->arb_.held()) {
     app->arb_.release();  // coils were just switched off by the zero-mask apply
   }
+  const DetumbleTelemetry& tm = app->chain_.telemetry();
+  app->modes_.step(now_us, tm.detumbled && tm.detumbled_valid, app->rate_);
 }
 
 void Adcs2App::estimation_slot(void* self, TimeUs now_us) {
@@ -52,6 +70,12 @@ void Adcs2App::estimation_slot(void* self, TimeUs now_us) {
   ++app->core_.counters().slow_cycles;
   app->chain_.housekeeping(now_us);
   app->est_.step(now_us, app->chain_.telemetry());  // issue G: SGP4/IGRF/Sun + Wahba/UKF
+  if (app->est_.configured()) {
+    const auto& e = app->est_.output();
+    app->rate_.valid = e.valid;
+    app->rate_.omega_mdps = e.valid ? std::int32_t(e.value.omega_BN_B.norm() * 57295.78f) : 0;
+  }
+  app->modes_.housekeeping(now_us);
 }
 
 }  // namespace adcs::fw

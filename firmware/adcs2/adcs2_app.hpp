@@ -4,12 +4,16 @@
 //                       coils and lowered when it stops (ADCS2 has priority, seed 001 §3.5.2)
 //   1 Hz estimation:    detumble-done bookkeeping now; estimation (issues B, G) later
 //   every poll():       H-bridge off edge and the magnetometer request in the window
-// Modes (F) and pointing (H) plug in later; set_detumble_enabled() is the mode flag for now.
+// Modes (F): the mode core (firmware/common/mode_core.hpp) decides per period what is sampled,
+// estimated and controlled (Table 3.11); ModeHardware::start = Detumble (default) or Boot.
+// set_detumble_enabled(false) keeps the coils off whatever the mode (bench flag).
+// Pointing (H) plugs in later.
 #pragma once
 #include "drivers/hbridge/arbitration.hpp"
 #include "firmware/common/board_app.hpp"
 #include "firmware/common/board_hardware.hpp"
 #include "firmware/common/detumble_chain.hpp"
+#include "firmware/common/mode_core.hpp"
 #include "firmware/common/null_hal.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
 
@@ -19,9 +23,9 @@ class Adcs2App {
  public:
   using Chain = DetumbleChain<float>;
 
-  explicit Adcs2App(const BoardHardware& hw);
+  explicit Adcs2App(const BoardHardware& hw, const ModeHardware& mh = {});
   /// No devices (QEMU image, skeleton tests).
-  explicit Adcs2App(hal::Clock& clock);
+  explicit Adcs2App(hal::Clock& clock, const ModeHardware& mh = {});
 
   Status init();
   /// One main-loop pass: actuation edges, magnetometer request, due slots.
@@ -29,11 +33,15 @@ class Adcs2App {
   /// Same with the time already read by the caller (board_main's loop).
   void poll_at(TimeUs now_us);
   void set_detumble_enabled(bool on);
-  bool detumble_enabled() const { return chain_.enabled(); }
+  bool detumble_enabled() const { return detumble_permit_; }
+  ModeCore& modes() { return modes_; }
+  const ModeCore& modes() const { return modes_; }
 
   const AppCounters& counters() const { return core_.counters(); }
   const DetumbleTelemetry& telemetry() const { return chain_.telemetry(); }
   const Chain& detumble() const { return chain_; }
+  /// B-dot configuration (default Chain::kBdotConfig); see DetumbleChain::configure.
+  [[nodiscard]] Status configure_bdot(const control::bdot::BdotConfig<Chain::Scalar>& c) { return chain_.configure(c); }
   bool arbitration_held() const { return arb_.held(); }
   /// Attitude estimation (issue G): configure() it with the TLE/epoch and the ADC; runs in
   /// the 1 Hz slot (gyro sampled in the 10 Hz slot) once configured.
@@ -48,8 +56,12 @@ class Adcs2App {
   hal::Clock& clock_;
   drivers::ArbitrationOwner arb_;
   Chain chain_;
+  ModeCore modes_;
   BoardApp core_;
   EstimationTask est_;
+  hal::Watchdog* watchdog_;
+  bool detumble_permit_ = true;
+  modes::RateInput rate_{};  //!< |ω| for the mode machine (estimator, issue G; invalid until then)
 };
 
 }  // namespace adcs::fw

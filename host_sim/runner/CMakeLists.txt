@@ -3,6 +3,8 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(adcs_sim_runner STATIC
   firmware_node.cpp
+  fault_injector.cpp
+  mode_metrics.cpp
   detumble_metrics.cpp
   attitude_metrics.cpp
   csv_log.cpp

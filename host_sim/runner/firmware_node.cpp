@@ -1,5 +1,6 @@
 #include "host_sim/runner/firmware_node.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -23,37 +24,188 @@ fw::BoardHardware hardware(SimBoard& b) {
   return hw;
 }
 
+const char* lower_name(modes::Mode m) {
+  switch (m) {
+    case modes::Mode::Off: return "off";
+    case modes::Mode::Idle: return "idle";
+    case modes::Mode::Diagnostics: return "diagnostics";
+    case modes::Mode::Standby: return "standby";
+    case modes::Mode::Test: return "test";
+    case modes::Mode::Detumble: return "detumble";
+    case modes::Mode::Pointing: return "pointing";
+  }
+  return "?";
+}
+
+const char* reset_name(modes::ResetCause c) {
+  switch (c) {
+    case modes::ResetCause::PowerOn: return "power-on";
+    case modes::ResetCause::Brownout: return "brown-out";
+    case modes::ResetCause::Watchdog: return "watchdog";
+    case modes::ResetCause::Software: return "software";
+    case modes::ResetCause::External: return "external";
+    case modes::ResetCause::Unknown: return "unknown";
+  }
+  return "?";
+}
+
 template <class App>
 class Node final : public FirmwareNode {
  public:
-  Node(const char* name, double power_mW, const SimBoardConfig& cfg, SimActuators& act, bool detumble)
-      : name_(name), power_mW_(power_mW), board_(cfg, act), hw_(hardware(board_)), app_(hw_) {
-    app_.set_detumble_enabled(detumble);
-    if (!ok(app_.init())) throw std::runtime_error(std::string(name) + ": init failed");
+  Node(const char* name, double power_mW, const SimBoardConfig& cfg, SimActuators& act, const NodeOptions& o)
+      : name_(name), power_mW_(power_mW), board_(cfg, act), hw_(hardware(board_)), opt_(o) {
+    boot(0, modes::ResetCause::PowerOn);
+  }
+  /// Scenario firmware.bdot / firmware.bdot_wc_rad_s (seed replication, fast-tumble w_c);
+  /// kept and applied again at every boot.
+  void configure_bdot(BdotPreset preset, double wc_rad_s) {
+    preset_ = preset;
+    wc_rad_s_ = wc_rad_s;
+    apply_bdot();
   }
   const char* name() const override { return name_; }
   SimBoard& board() override { return board_; }
+
   void poll_at(TimeUs t_us) override {
     board_.set_time_us(t_us);
-    app_.poll_at(t_us);
+    if (!app_) {
+      if (t_us < power_back_us_) return;
+      boot(t_us, modes::ResetCause::Brownout);
+    }
+    if (t_us >= hang_until_us_) {
+      app_->poll_at(t_us);
+      drain();
+    }
+    if (board_.sim_watchdog().expired()) reset_now(t_us, modes::ResetCause::Watchdog);
   }
-  const char* mode() const override { return app_.detumble_enabled() ? "detumble" : "none"; }
-  drivers::ActuationWindow window() const override { return app_.detumble().hbridge().window(); }
-  const fw::DetumbleTelemetry& telemetry() const override { return app_.telemetry(); }
+
+  const char* mode() const override {
+    if (!app_) return "off";
+    if (!app_->detumble_enabled()) return "none";
+    return lower_name(app_->modes().mode());
+  }
+  drivers::ActuationWindow window() const override {
+    return app_ ? app_->detumble().hbridge().window() : drivers::ActuationWindow{};
+  }
+  const fw::DetumbleTelemetry& telemetry() const override { return app_ ? app_->telemetry() : off_tm_; }
   double board_power_mW() const override { return power_mW_; }
-  std::uint32_t control_cycles() const override { return app_.counters().control_cycles; }
-  fw::EstimationTask* estimation() override {  // issue G (ADCS2 only)
-    if constexpr (std::is_same_v<App, fw::Adcs2App>) return &app_.estimation();
+  std::uint32_t control_cycles() const override {
+    return cycles_before_ + (app_ ? app_->counters().control_cycles : 0U);
+  }
+
+  const fw::ModeCore* mode_core() const override { return app_ ? &app_->modes() : nullptr; }
+  fw::ModeCore* mode_core() override { return app_ ? &app_->modes() : nullptr; }
+  fw::EstimationTask* estimation() override {  // issue G (ADCS2 only; lost at a reset)
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) return app_ ? &app_->estimation() : nullptr;
     return nullptr;
+  }
+  const std::vector<ModeTransition>& transitions() const override { return timeline_; }
+  const std::vector<FdiRecord>& fdi_events() const override { return fdi_; }
+  void reset(TimeUs t_us, modes::ResetCause cause) override {
+    board_.set_time_us(t_us);
+    reset_now(t_us, cause);
+  }
+  void power_cycle(TimeUs t_us, double off_s) override {
+    board_.set_time_us(t_us);
+    shutdown(t_us, "power loss");
+    board_.sim_watchdog().note_reset(false);
+    power_back_us_ = t_us + static_cast<TimeUs>(off_s * 1e6 + 0.5);
+  }
+  void hang(TimeUs t_us, double hang_s) override {
+    hang_until_us_ = t_us + static_cast<TimeUs>(hang_s * 1e6 + 0.5);
+  }
+  bool powered() const override { return app_.has_value(); }
+  std::uint32_t resets() const override { return resets_; }
+  std::uint32_t watchdog_resets() const override { return board_.sim_watchdog().watchdog_resets(); }
+  std::uint32_t faults_detected() const override {
+    return faults_before_ + (app_ ? app_->modes().counters().faults_detected : 0U);
+  }
+  bool enables_high() const override {
+    for (int d = 1; d <= kNumCoils; ++d) {
+      if (board_.driver_enable(d).read()) return true;
+    }
+    return false;
   }
 
  private:
+  void apply_bdot() {
+    using Cfg = control::bdot::BdotConfig<typename App::Chain::Scalar>;
+    Cfg c = preset_ == BdotPreset::kSeed ? Cfg::seed() : Cfg::designed();
+    if (wc_rad_s_ > 0.0) c.wc_rad_s = App::Chain::N::template from<typename Cfg::Real>(wc_rad_s_);
+    if (!ok(app_->configure_bdot(c))) throw std::invalid_argument(std::string(name_) + ": B-dot configuration refused");
+  }
+
+  void boot(TimeUs t_us, modes::ResetCause cause) {
+    board_.set_time_us(t_us);
+    hang_until_us_ = 0;
+    const fw::ModeHardware mh{&board_.eeprom(), &board_.watchdog(), cause, opt_.start};
+    app_.emplace(hw_, mh);
+    app_->set_detumble_enabled(opt_.detumble_enabled);
+    if (!ok(app_->init())) throw std::runtime_error(std::string(name_) + ": init failed");
+    if (preset_ != BdotPreset::kDesigned || wc_rad_s_ > 0.0) apply_bdot();
+    drain();
+  }
+
+  /// The MCU stops: outputs to their reset state (enables low, arbitration released).
+  void shutdown(TimeUs t_us, const char* why) {
+    if (!app_) return;
+    drain();
+    cycles_before_ += app_->counters().control_cycles;
+    faults_before_ += app_->modes().counters().faults_detected;
+    off_tm_ = app_->telemetry();
+    app_.reset();
+    for (int d = 1; d <= kNumCoils; ++d) board_.driver_enable(d).write(false);
+    if (board_.board() == 2) board_.arbitration().write(false);
+    ++resets_;
+    timeline_.push_back({static_cast<double>(t_us) * 1e-6, "off", why});
+  }
+
+  void reset_now(TimeUs t_us, modes::ResetCause cause) {
+    shutdown(t_us, cause == modes::ResetCause::Watchdog ? "reset: watchdog" : "reset");
+    board_.sim_watchdog().note_reset(cause == modes::ResetCause::Watchdog);
+    if (!timeline_.empty()) timeline_.back().cause = std::string("reset: ") + reset_name(cause);
+    boot(t_us, cause);
+  }
+
+  /// Mode-machine transitions from the core's log into the timeline (the log is bounded: the
+  /// node drains it after every pass, so nothing is dropped).
+  void drain() {
+    fw::ModeLogEntry e{};
+    while (app_->modes().log().pop(e)) {
+      if (e.fdi) {
+        fdi_.push_back({static_cast<double>(e.t_ms) * 1e-3, e.fault});
+        continue;
+      }
+      if (e.mode.command || e.mode.from == e.mode.to) continue;
+      timeline_.push_back({static_cast<double>(e.mode.t_ms) * 1e-3, lower_name(e.mode.to), modes::to_string(e.mode.cause)});
+    }
+  }
+
   const char* name_;
   double power_mW_;
-  SimBoard board_;
+  mutable SimBoard board_;  // inspection of the device models from const queries
   fw::BoardHardware hw_;
-  App app_;
+  NodeOptions opt_;
+  std::optional<App> app_;
+  fw::DetumbleTelemetry off_tm_{};
+  BdotPreset preset_ = BdotPreset::kDesigned;
+  double wc_rad_s_ = 0.0;
+  TimeUs power_back_us_ = 0;
+  TimeUs hang_until_us_ = 0;
+  std::uint32_t cycles_before_ = 0;
+  std::uint32_t faults_before_ = 0;
+  std::uint32_t resets_ = 0;
+  std::vector<ModeTransition> timeline_;
+  std::vector<FdiRecord> fdi_;
 };
+
+template <class App>
+std::unique_ptr<FirmwareNode> make(const char* name, double mW, const SimBoardConfig& cfg, SimActuators& act,
+                                   const Scenario& s, const NodeOptions& o) {
+  auto n = std::make_unique<Node<App>>(name, mW, cfg, act, o);
+  n->configure_bdot(s.bdot_preset, s.bdot_wc_rad_s);
+  return n;
+}
 
 }  // namespace
 
@@ -74,11 +226,24 @@ SimBoardConfig board_config(int board, const Scenario& s) {
   return c;
 }
 
-std::unique_ptr<FirmwareNode> make_firmware_node(const std::string& board, const Scenario& s,
-                                                 SimActuators& act) {
-  if (board == "adcs1") return std::make_unique<Node<fw::Adcs1App>>("adcs1", s.adcs1_board_mW, board_config(1, s), act, s.detumble_enabled);
-  if (board == "adcs2") return std::make_unique<Node<fw::Adcs2App>>("adcs2", s.adcs2_board_mW, board_config(2, s), act, s.detumble_enabled);
+fw::StartMode parse_start_mode(const std::string& s) {
+  if (s == "detumble") return fw::StartMode::Detumble;
+  if (s == "boot") return fw::StartMode::Boot;
+  throw std::invalid_argument("firmware.start_mode: expected \"detumble\" or \"boot\", got \"" + s + "\"");
+}
+
+std::unique_ptr<FirmwareNode> make_firmware_node(const std::string& board, const Scenario& s, SimActuators& act,
+                                                 const NodeOptions& o) {
+  if (board == "adcs1") return make<fw::Adcs1App>("adcs1", s.adcs1_board_mW, board_config(1, s), act, s, o);
+  if (board == "adcs2") return make<fw::Adcs2App>("adcs2", s.adcs2_board_mW, board_config(2, s), act, s, o);
   throw std::invalid_argument("unknown board '" + board + "'");
+}
+
+std::unique_ptr<FirmwareNode> make_firmware_node(const std::string& board, const Scenario& s, SimActuators& act) {
+  NodeOptions o;
+  o.detumble_enabled = s.detumble_enabled;
+  o.start = parse_start_mode(s.start_mode);
+  return make_firmware_node(board, s, act, o);
 }
 
 }  // namespace adcs::sim
