@@ -29,6 +29,10 @@ inline constexpr const char* kCommandHelp[] = {
     "Clear the actuator prohibition set by a failed DIAGNOSTICS (ground override).",
     "Install session key KEY_ID (root-key authenticated, key id 0xFF): wrapped_key = key XOR HMAC-SHA-256(K_root, 'AKW1' | seq | key_id); the replay counter becomes max(seq, floor). docs/MODES.md.",
     "Test command: echoes its arguments (read-only, no authentication).",
+    "EPS: power up ADCS board BOARD (1, 2; 0 = the default board). Reply: powered boards (bit 0 ADCS1, bit 1 ADCS2) and the default.",
+    "EPS: cut the power of ADCS board BOARD (1, 2; 0 = both).",
+    "EPS: the board it powers by default after its own power-up (1 = ADCS1, 2 = ADCS2), saved in the EPS EEPROM.",
+    "EPS: powered boards, default board and the number of power switchings (read-only).",
 };
 inline constexpr const char* kParamHelp[] = {
     "ADCS used for detumbling by default (1 = ADCS1, 2 = ADCS2).",
@@ -70,6 +74,7 @@ inline constexpr const char* kBufferHelp[] = {
 inline constexpr const char* kNodeHelp[] = {
     "ADCS1: AVR-class board (Cortex-M0 image), magnetometer + B-dot detumbling",
     "ADCS2: ARM-class board (Cortex-M4F image), estimation, detumbling, pointing",
+    "EPS: power distribution (host_sim/eps): ADCS power switches and the default ADCS board (seed 001 §3.6.1 OFF)",
     "ground tool (./adcs ground)",
 };
 inline constexpr const char* kCommandSeed[] = {
@@ -96,6 +101,10 @@ inline constexpr const char* kCommandSeed[] = {
     "ADCS_TLE, Table H.1 (format TBD there: here the 138-byte binary layout of docs/DICTIONARY.md)",
     "§3.6.1 DIAGNOSTICS guard; Table H.1 ADCS2_EN_DRIVER (override the supervisor)",
     "issue F deliverable 9 (re-keying)",
+    "",
+    "ADCS_ON, Table H.1",
+    "ADCS_OFF, Table H.1",
+    "ADCS_SET_DEFAULT_1, Table H.1 (value saved in the EPS EEPROM)",
     "",
 };
 

@@ -344,7 +344,7 @@ def gen_doc(d, h):
             eff += f" -> {c['goto']}"
         if c.get("reply"):
             eff += " Reply: " + ", ".join(f"`{r['name']}` {r['type']}" for r in c["reply"]) + "."
-        w(f"| {c['id']} | {c['name']} | {', '.join(c['nodes'])} | {', '.join(c['states'])} | {c.get('auth', 'session')} | {args} | {eff} | {c.get('seed', '-')} |")
+        w(f"| {c['id']} | {c['name']} | {', '.join(c['nodes'])} | {', '.join(c['states']) or 'any (no ADCS state)'} | {c.get('auth', 'session')} | {args} | {eff} | {c.get('seed', '-')} |")
     w("")
     w("## Parameters")
     w("")

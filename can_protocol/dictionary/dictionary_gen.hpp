@@ -10,7 +10,7 @@
 namespace adcs::dict {
 
 /// CRC-32 (zlib) of the canonical JSON of dictionary/adcs.json; CMP ident reports it.
-inline constexpr std::uint32_t kDictionaryHash = 0xAEA22F9Bu;
+inline constexpr std::uint32_t kDictionaryHash = 0x8EE3FEB9u;
 
 inline constexpr std::uint8_t kTelecommandPort = 10;
 inline constexpr std::uint8_t kParameterPort = 11;
@@ -22,11 +22,14 @@ inline constexpr std::uint16_t kAdcs1Address = 4;
 inline constexpr std::uint8_t kAdcs1Mask = 0x01;
 inline constexpr std::uint16_t kAdcs2Address = 5;
 inline constexpr std::uint8_t kAdcs2Mask = 0x02;
+inline constexpr std::uint16_t kEpsAddress = 2;
+inline constexpr std::uint8_t kEpsMask = 0x04;
 inline constexpr std::uint16_t kGroundAddress = 10;
 }  // namespace node
 inline constexpr NodeSpec kNodes[] = {
     {"adcs1", 4, 0x01},
     {"adcs2", 5, 0x02},
+    {"eps", 2, 0x04},
     {"ground", 10, 0x00},
 };
 
@@ -68,6 +71,10 @@ inline constexpr std::uint8_t kTleUpload = 21;
 inline constexpr std::uint8_t kClearProhibition = 22;
 inline constexpr std::uint8_t kRekey = 23;
 inline constexpr std::uint8_t kTestEcho = 60;
+inline constexpr std::uint8_t kAdcsOn = 30;
+inline constexpr std::uint8_t kAdcsOff = 31;
+inline constexpr std::uint8_t kAdcsSetDefault = 32;
+inline constexpr std::uint8_t kEpsStatus = 33;
 }  // namespace cmd
 namespace param {
 inline constexpr std::uint8_t kDefaultAdcs = 1;
@@ -140,6 +147,9 @@ inline constexpr ArgSpec kArgs[] = {
     {"wrapped_key", {ValueType::Key, 0, 0, 0.0F, 0.0F}, "-"},
     {"a", {ValueType::I16, -1000LL, 1000LL, 0.0F, 0.0F}, "-"},
     {"x", {ValueType::F32, 0, 0, -1.5F, 1.5F}, "-"},
+    {"board", {ValueType::U8, 0LL, 2LL, 0.0F, 0.0F}, "-"},
+    {"board", {ValueType::U8, 0LL, 2LL, 0.0F, 0.0F}, "-"},
+    {"board", {ValueType::U8, 1LL, 2LL, 0.0F, 0.0F}, "-"},
 };
 inline constexpr FieldSpec kReplyFields[] = {
     {"prev_unix_s", 0, ValueType::U32, "s"},
@@ -148,6 +158,15 @@ inline constexpr FieldSpec kReplyFields[] = {
     {"epoch_day_x1e3", 1, ValueType::U32, "-"},
     {"a", 0, ValueType::I16, "-"},
     {"x", 1, ValueType::F32, "-"},
+    {"powered", 0, ValueType::U8, "bitmask"},
+    {"default_adcs", 1, ValueType::U8, "-"},
+    {"powered", 0, ValueType::U8, "bitmask"},
+    {"default_adcs", 1, ValueType::U8, "-"},
+    {"powered", 0, ValueType::U8, "bitmask"},
+    {"default_adcs", 1, ValueType::U8, "-"},
+    {"powered", 0, ValueType::U8, "bitmask"},
+    {"default_adcs", 1, ValueType::U8, "-"},
+    {"switch_events", 2, ValueType::U16, "-"},
 };
 inline constexpr CommandSpec kCommands[] = {
     {"IDLE", 1, 0x03, 0x08, 1, 0, 0, 0, 0, -1, Auth::Session},
@@ -174,6 +193,10 @@ inline constexpr CommandSpec kCommands[] = {
     {"CLEAR_PROHIBITION", 22, 0x03, 0x7A, -1, 26, 0, 4, 0, -1, Auth::Session},
     {"REKEY", 23, 0x03, 0x7E, -1, 26, 4, 4, 0, -1, Auth::Root},
     {"TEST_ECHO", 60, 0x03, 0x7E, -1, 30, 2, 4, 2, -1, Auth::Open},
+    {"ADCS_ON", 30, 0x04, 0x00, -1, 32, 1, 6, 2, -1, Auth::Session},
+    {"ADCS_OFF", 31, 0x04, 0x00, -1, 33, 1, 8, 2, -1, Auth::Session},
+    {"ADCS_SET_DEFAULT", 32, 0x04, 0x00, -1, 34, 1, 10, 2, -1, Auth::Session},
+    {"EPS_STATUS", 33, 0x04, 0x00, -1, 35, 0, 12, 3, -1, Auth::Open},
 };
 
 inline constexpr ParamSpec kParams[] = {
