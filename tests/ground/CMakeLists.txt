@@ -26,3 +26,9 @@ target_link_libraries(cfp_check PRIVATE adcs_can_protocol)
 adcs_unit_test(auth_e2e_test SOURCES auth_e2e_test.cpp LIBS adcs_ground_lib adcs_tc_dispatch)
 target_compile_definitions(auth_e2e_test PRIVATE ADCS_NODE_BIN="$<TARGET_FILE:adcs_node>")
 add_dependencies(auth_e2e_test adcs_node)
+
+# Issue F: the simulated EPS powering a node process (host_sim/eps).
+adcs_unit_test(eps_e2e_test SOURCES eps_e2e_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(eps_e2e_test PRIVATE ADCS_NODE_BIN="$<TARGET_FILE:adcs_node>"
+  ADCS_GROUND_BIN="$<TARGET_FILE:adcs_ground>" ADCS_EPS_BIN="$<TARGET_FILE:adcs_eps>")
+add_dependencies(eps_e2e_test adcs_node adcs_ground adcs_eps)
