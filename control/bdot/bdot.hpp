@@ -71,14 +71,13 @@ struct BdotConfig {
   Field outlier_threshold_uT{};         //!< [uT] |x − median| above => outlier (<= 0: off)
   DetectorConfig<S> done{};             //!< detumble-done detection
   // Fast-tumble branch (docs/BDOT.md "Fast tumbles and the 10 Hz limit"): when the
-  // per-sample field rotation |Δb|²/|b|² exceeds fast_enter_step2 four samples in a row the
+  // per-sample field rotation |Δb|²/|b|² exceeds fast_enter four samples in a row the
   // outlier window and the SVF are bypassed (their lag turns damping into spin-up above
   // ~150 deg/s) and Ḃ(t_k) comes from the field's rotation between two samples (cross product,
-  // no half-sample lag); when its EMA (2^-fast_shift) is below fast_leave_step2 the normal
-  // path resumes.
-  Sq fast_enter_step2{};                //!< [rad²] per sample; 0: branch off (seed preset)
-  Sq fast_leave_step2{};                //!< [rad²] per sample, <= fast_enter_step2
-  std::uint8_t fast_shift = 3;          //!< EMA coefficient 2^-shift
+  // no half-sample lag); when its EMA (1/8) is below fast_leave the normal path resumes.
+  // Integer test on the field in 1/16 uT, identical for float and fixed point.
+  std::uint16_t fast_enter_q10 = 0;     //!< [rad²·1024] per sample; 0: branch off (seed preset)
+  std::uint16_t fast_leave_q10 = 0;     //!< [rad²·1024] per sample, <= fast_enter_q10
 
   /// Seed 001 §7.3: C_d = 6000, w_c = 0.7 rad/s, T_s = 0.1 s, no magnet compensation.
   static constexpr BdotConfig seed();
@@ -150,7 +149,7 @@ class Bdot {
  private:
   SampleVerdict check(const MagSample<S>& s, TimeUs t);
   BdotOutput<S> reject(SampleVerdict v, TimeUs t);
-  Vec3T<Dipole> law(const Vec3T<Rate>& b_dot, const Vec3T<Field>& b, Gain& g, std::uint8_t& sat) const;
+  Vec3T<Dipole> law(const Vec3T<Rate>& b_dot, Gain& g, std::uint8_t& sat) const;
   bool update_fast(const Vec3T<Field>& x);
   Vec3T<Rate> cross_rate_bdot(const Vec3T<Field>& b, const Vec3T<Field>& b_prev) const;
 
@@ -174,7 +173,8 @@ class Bdot {
   Vec3T<Field> x_prev_{};    // last accepted raw sample (fast branch)
   bool have_prev_ = false;
   bool fast_ = false;
-  Sq lp_step2_{};            // EMA of |Δb|² [uT²]
+  std::int32_t lp_step2_ = 0;  // EMA of |Δb|² [(1/16 uT)²]
+  Sq b2_{};                  // |b|² of the sample being processed [uT²]
   std::uint8_t big_run_ = 0; // consecutive samples above the entry step
 };
 
@@ -204,8 +204,8 @@ constexpr BdotConfig<S> BdotConfig<S>::seed() {
   c.done.enter_rate2 = N::template from<Sq>((0.20 * 0.017453292519943295) * (0.20 * 0.017453292519943295));
   c.done.leave_rate2 = N::template from<Sq>((0.50 * 0.017453292519943295) * (0.50 * 0.017453292519943295));
   c.done.raw_max_rate2 = N::template from<Sq>((20.0 * 0.017453292519943295) * (20.0 * 0.017453292519943295));
-  c.fast_enter_step2 = N::template from<Sq>(0.0);  // the seed has no fast-tumble branch
-  c.fast_leave_step2 = N::template from<Sq>(0.0);
+  c.fast_enter_q10 = 0;  // the seed has no fast-tumble branch
+  c.fast_leave_q10 = 0;
   return c;
 }
 
@@ -222,8 +222,8 @@ constexpr BdotConfig<S> BdotConfig<S>::designed() {
   // The magnetometer noise (3 deg 1σ, §4.6.1) alone gives 2σ² = 0.0055 rad² per sample; the
   // thresholds sit above it: enter at 0.15² (true rotation 0.13 rad = 75 deg/s at 10 Hz), leave
   // at 0.12² (0.094 rad = 54 deg/s), where the SVF lag (atan(ω/w_c) ≈ 57°) still damps.
-  c.fast_enter_step2 = N::template from<Sq>(0.15 * 0.15);
-  c.fast_leave_step2 = N::template from<Sq>(0.12 * 0.12);
+  c.fast_enter_q10 = 23;  // 0.15² · 1024
+  c.fast_leave_q10 = 15;  // 0.12² · 1024
   return c;
 }
 

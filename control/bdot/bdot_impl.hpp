@@ -30,8 +30,7 @@ Status Bdot<S>::configure(const BdotConfig<S>& c) {
                        !N::sq_less(c.done.leave_rate2, kOneSq, c.done.enter_rate2) &&
                        !N::sq_less(kOneSq, kOneSq, c.done.leave_rate2);
   // fast branch: leave <= enter <= 1 rad² per sample, EMA shift 0..8
-  const bool ok_fast = c.fast_shift <= 8 && !N::sq_less(c.fast_enter_step2, kOneSq, c.fast_leave_step2) &&
-                       !N::sq_less(kOneSq, kOneSq, c.fast_enter_step2);
+  const bool ok_fast = c.fast_leave_q10 <= c.fast_enter_q10 && c.fast_enter_q10 <= 1024;
   if (!(ok_rates && ok_window && ok_gain && ok_limits && ok_done && ok_fast)) {
     return Status::InvalidArgument;
   }
@@ -66,7 +65,7 @@ void Bdot<S>::reset() {
   last_raw_ = {};
   have_prev_ = false;
   fast_ = false;
-  lp_step2_ = Sq{};
+  lp_step2_ = 0;
   big_run_ = 0;
 }
 
@@ -74,60 +73,74 @@ void Bdot<S>::reset() {
 // (b_k × b_{k−1})/|b|² = sin θ · ω̂⊥ ≈ ω⊥ T_s, so Ḃ(t_k) = −ω⊥ × b_k = −(c_n × b_k)/T_s with
 // c_n = (b_k × b_{k−1})/|b_k|². Unlike the difference (b_k − b_{k−1})/T_s (the chord, i.e.
 // Ḃ at t_k − T_s/2) it has no half-sample lag, and its direction stays right up to θ = π
-// (|ω⊥| < π/T_s = 1800 deg/s at 10 Hz, the aliasing limit). Field-typed intermediates: c in
-// uT² (Q16 on ADCS1: |b| <= 181 uT, the HMC6343 range is checked before), c_n dimensionless.
-// The result is Ḃ predicted to the centre of the coming actuation (the coils hold m for
+// (|ω⊥| < π/T_s = 1800 deg/s at 10 Hz, the aliasing limit). The result is Ḃ predicted to the
+// centre of the coming actuation, b(t_k + T_s/2) ≈ b_k − (c_n × b_k)/2 (the coils hold m for
 // 88 ms while the body turns by up to 1.3 rad at 866 deg/s).
+// 32-bit integers, same for float and fixed point: fields in 1/4 uT (|b_i| <= 8192, products
+// < 2^27), c_n in Q14 via one division 2^30/|b|² (|b|² >= (5 uT)², so the quotient < 2^22).
 template <class S>
-Vec3T<typename Num<S>::Rate> Bdot<S>::cross_rate_bdot(const Vec3T<Field>& b, const Vec3T<Field>& b_prev) const {
-  const auto mul = [](Field u, Field v) { return N::template mul<Field>(u, v); };
-  const Vec3T<Field> c{mul(b.y, b_prev.z) - mul(b.z, b_prev.y), mul(b.z, b_prev.x) - mul(b.x, b_prev.z),
-                       mul(b.x, b_prev.y) - mul(b.y, b_prev.x)};
-  const Field b2 = mul(b.x, b.x) + mul(b.y, b.y) + mul(b.z, b.z);
-  // 1/|b|² [1/uT²] once (Coef: Q24 on ADCS1, relative resolution 2e-4 at 60 uT), then c_n
-  const Coef inv_b2 = N::template div<Coef>(N::template from<Field>(1.0), b2);
-  Vec3T<Field> cn{};
+Vec3T<typename Num<S>::Rate> Bdot<S>::cross_rate_bdot(const Vec3T<Field>& b_f, const Vec3T<Field>& bp_f) const {
+  std::int32_t b[3];
+  std::int32_t p[3];
   for (int i = 0; i < 3; ++i) {
-    cn[i] = N::template mul<Field>(c[i], inv_b2);
+    b[i] = N::to_q4(b_f[i]) >> 2;
+    p[i] = N::to_q4(bp_f[i]) >> 2;
   }
-  const auto cross_cn = [&](const Vec3T<Field>& v) {
-    return Vec3T<Field>{mul(cn.y, v.z) - mul(cn.z, v.y), mul(cn.z, v.x) - mul(cn.x, v.z),
-                        mul(cn.x, v.y) - mul(cn.y, v.x)};
+  const std::int32_t b2 = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+  if (b2 < 400) {
+    return Vec3T<Rate>{};  // below 5 uT (rejected by check() already): no direction
+  }
+  const std::int32_t inv = (std::int32_t{1} << 30) / b2;
+  const std::int32_t c[3] = {b[1] * p[2] - b[2] * p[1], b[2] * p[0] - b[0] * p[2], b[0] * p[1] - b[1] * p[0]};
+  std::int32_t cn[3];
+  for (int i = 0; i < 3; ++i) {
+    cn[i] = static_cast<std::int32_t>((static_cast<std::int64_t>(c[i]) * inv) >> 16);  // Q14, |cn| <= 2^14
+  }
+  const auto cross_cn = [&cn](const std::int32_t v[3], std::int32_t out[3]) {
+    out[0] = (cn[1] * v[2] - cn[2] * v[1]) >> 14;
+    out[1] = (cn[2] * v[0] - cn[0] * v[2]) >> 14;
+    out[2] = (cn[0] * v[1] - cn[1] * v[0]) >> 14;
   };
-  // Predict the field to the centre of the coming actuation (sample ≈ t_k, coils on for
-  // 88 ms from t_k): b(t_k + T_s/2) ≈ b_k + (T_s/2) Ḃ(t_k) = b_k − e/2 with e = c_n × b_k.
-  const Vec3T<Field> e0 = cross_cn(b);
-  Vec3T<Field> b_mid{};
+  std::int32_t e[3];
+  cross_cn(b, e);
+  std::int32_t mid[3];
   for (int i = 0; i < 3; ++i) {
-    b_mid[i] = b[i] - N::template mul<Field>(e0[i], N::template from<Coef>(0.5));
+    mid[i] = b[i] - e[i] / 2;
   }
-  const Vec3T<Field> e = cross_cn(b_mid);
+  cross_cn(mid, e);
   Vec3T<Rate> d{};
   for (int i = 0; i < 3; ++i) {
-    d[i] = -N::template mul<Rate>(inv_ts_, e[i]);
+    d[i] = -N::template mul<Rate>(inv_ts_, N::field_from_q2(e[i]));
   }
   return d;
 }
 
 template <class S>
 bool Bdot<S>::update_fast(const Vec3T<Field>& x) {
-  static constexpr Sq kZero = N::template from<Sq>(0.0);
-  if (!have_prev_ || !N::sq_less(kZero, N::template from<Sq>(1.0), cfg_.fast_enter_step2)) {
-    return false;  // no previous sample, or the branch is off (enter == 0)
+  if (!have_prev_ || cfg_.fast_enter_q10 == 0) {
+    return false;  // no previous sample, or the branch is off
   }
-  const Sq step2 = N::norm2(x - x_prev_);
-  N::ema(lp_step2_, step2, cfg_.fast_shift);
-  const Sq b2 = N::norm2(x);
+  // 1/16 uT integers: |x_i| <= 2^15 -> squares and sums < 2^31 / 1024 after the >> 10 below
+  std::int32_t step2 = 0;
+  std::int32_t b2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::int32_t xi = N::to_q4(x[i]) >> 2;  // 1/4 uT: |xi| <= 8192, xi² <= 2^26
+    const std::int32_t di = xi - (N::to_q4(x_prev_[i]) >> 2);
+    step2 += di * di > (1 << 26) ? (1 << 26) : di * di;
+    b2 += xi * xi;
+  }
+  lp_step2_ += (step2 - lp_step2_) / 8;
   // Entry needs kFastRun large steps in a row: a glitch makes at most two (in and out), and
   // the outlier window handles it; 3 deg noise exceeds 0.15 rad with p ≈ 1.6 % per sample.
   constexpr std::uint8_t kFastRun = 4;
-  const bool big = !N::sq_less(step2, cfg_.fast_enter_step2, b2);
+  const std::int32_t b2_10 = b2 >> 10;  // |b|²/1024 in (1/4 uT)²: thresholds are rad²·1024
+  const bool big = step2 >= static_cast<std::int32_t>(cfg_.fast_enter_q10) * b2_10;
   big_run_ = big ? static_cast<std::uint8_t>(big_run_ < kFastRun ? big_run_ + 1 : kFastRun) : 0;
   if (!fast_ && big_run_ >= kFastRun) {
     fast_ = true;
     lp_step2_ = step2;
     ++faults_.fast_entries;
-  } else if (fast_ && N::sq_less(lp_step2_, cfg_.fast_leave_step2, b2)) {
+  } else if (fast_ && lp_step2_ < static_cast<std::int32_t>(cfg_.fast_leave_q10) * b2_10) {
     fast_ = false;
     svf_.reset();  // stale state: re-seed the normal path on its next sample
     outlier_.reset();
@@ -148,7 +161,8 @@ SampleVerdict Bdot<S>::check(const MagSample<S>& s, TimeUs t) {
     }
   }
   static constexpr Sq kOneSq = N::template from<Sq>(1.0);
-  if (N::sq_less(N::norm2(s.b_B_uT), kOneSq, b2_norm_min_)) {
+  b2_ = N::norm2(s.b_B_uT);
+  if (N::sq_less(b2_, kOneSq, b2_norm_min_)) {
     ++faults_.invalid;
     return SampleVerdict::kInvalid;
   }
@@ -184,9 +198,9 @@ BdotOutput<S> Bdot<S>::reject(SampleVerdict v, TimeUs t) {
 }
 
 template <class S>
-Vec3T<typename Num<S>::Dipole> Bdot<S>::law(const Vec3T<Rate>& b_dot, const Vec3T<Field>& b, Gain& g,
-                                             std::uint8_t& sat) const {
-  g = cfg_.schedule == GainSchedule::kConstant ? cfg_.cd : N::gain_over_b2(cfg_.k_sched, N::norm2(b), b2_floor_);
+Vec3T<typename Num<S>::Dipole> Bdot<S>::law(const Vec3T<Rate>& b_dot, Gain& g, std::uint8_t& sat) const {
+  // |b|² of this sample is b2_ (computed once in check())
+  g = cfg_.schedule == GainSchedule::kConstant ? cfg_.cd : N::gain_over_b2(cfg_.k_sched, b2_, b2_floor_);
   Vec3T<Dipole> m{};
   sat = 0;
   for (int i = 0; i < 3; ++i) {
@@ -232,8 +246,8 @@ BdotOutput<S> Bdot<S>::step(const MagSample<S>& s, TimeUs t) {
   if (update_fast(s.b_B_uT)) {
     const Vec3T<Rate> d = cross_rate_bdot(s.b_B_uT, x_prev_);
     x_prev_ = s.b_B_uT;
-    const bool done = det_.update(d, s.b_B_uT);
-    m_last_ = law(d, s.b_B_uT, out.gain, out.saturated_axes);
+    const bool done = det_.update(d, b2_);
+    m_last_ = law(d, out.gain, out.saturated_axes);
     out.verdict = SampleVerdict::kAccepted;
     out.fast_tumble = true;
     out.m_B = {m_last_, t, true};
@@ -258,8 +272,8 @@ BdotOutput<S> Bdot<S>::step(const MagSample<S>& s, TimeUs t) {
     out.detumbled = {det_.done(), t, false};
     return out;
   }
-  const bool done = det_.update(b_dot, r.x);
-  m_last_ = law(b_dot, r.x, out.gain, out.saturated_axes);
+  const bool done = det_.update(b_dot, b2_);
+  m_last_ = law(b_dot, out.gain, out.saturated_axes);
   out.verdict = r.replaced != 0 ? SampleVerdict::kReplaced : SampleVerdict::kAccepted;
   out.m_B = {m_last_, t, true};
   out.b_dot_B = {b_dot, t, true};

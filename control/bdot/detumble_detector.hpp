@@ -52,10 +52,9 @@ class DetumbleDetector {
     lp_bdot_ = Vec3T<Rate>{};
   }
 
-  /// One accepted sample: filtered field derivative [uT/s] and field [uT]. Returns done().
-  bool update(const Vec3T<Rate>& b_dot_B, const Vec3T<Field>& b_B) {
+  /// One accepted sample: filtered field derivative [uT/s] and |B|² [uT²]. Returns done().
+  bool update(const Vec3T<Rate>& b_dot_B, Sq b2) {
     const Sq d2 = N::norm2(b_dot_B);
-    const Sq b2 = N::norm2(b_B);
     if (n_ == 0) {
       lp_bdot2_ = d2;
       lp_b2_ = b2;

@@ -59,6 +59,13 @@ struct Num<float> {
   }
   /// a < t2·b.
   static constexpr bool sq_less(Sq a, Sq t2, Sq b) { return a < t2 * b; }
+  /// Field [uT] as an integer in 1/16 uT (the HMC6343 LSB is 1/10 uT), clamped to ±2^15.
+  static constexpr std::int32_t to_q4(float v) {
+    const float s = v * 16.0f;
+    return s > 32768.0f ? 32768 : (s < -32768.0f ? -32768 : static_cast<std::int32_t>(s >= 0.0f ? s + 0.5f : s - 0.5f));
+  }
+  /// Integer field in 1/4 uT (|v| < 2^17) back to a Field value [uT].
+  static constexpr float field_from_q2(std::int32_t v) { return static_cast<float>(v) * 0.25f; }
   static constexpr std::int32_t round_int(float v) {
     return static_cast<std::int32_t>(v >= 0.0f ? v + 0.5f : v - 0.5f);
   }
@@ -130,8 +137,11 @@ struct Num<QB> {
   static constexpr void ema(Sq& y, Sq x, int shift) { y.raw += fixed::round_shift(x.raw - y.raw, shift); }
   /// EMA of a Q16 value (rate vector components): y += (x − y)·2^-shift, rounded.
   static constexpr void ema(fixed::Q<16>& y, fixed::Q<16> x, int shift) {
-    y = fixed::Q<16>::from_raw(static_cast<std::int32_t>(
-        y.raw() + fixed::round_shift(std::int64_t{x.raw()} - std::int64_t{y.raw()}, shift)));
+    // 32-bit: |x|, |y| < 2^30 (16 384 uT/s) keeps x − y in range; larger rates are clamped
+    constexpr std::int32_t kLim = 1 << 30;
+    const std::int32_t xr = x.raw() > kLim ? kLim : (x.raw() < -kLim ? -kLim : x.raw());
+    const std::int32_t d = xr - y.raw();
+    y = fixed::Q<16>::from_raw(y.raw() + ((d + (1 << (shift - 1))) >> shift));
   }
   /// a < t2·b with t2 <= 1 (Q32) and b < 2^50 (Q32): b is reduced to Q12 before the product.
   static constexpr bool sq_less(Sq a, Sq t2, Sq b) {
@@ -139,6 +149,13 @@ struct Num<QB> {
     return a.raw < fixed::round_shift(t2.raw * b12, 12);
   }
   static constexpr std::int32_t round_int(fixed::Q<16> v) { return v.round_to_int(); }
+  /// Integer field in 1/4 uT (|v| < 2^17) back to Q16 uT.
+  static constexpr fixed::Q<16> field_from_q2(std::int32_t v) { return fixed::Q<16>::from_raw(v * (1 << 14)); }
+  /// Field [uT] as an integer in 1/16 uT, clamped to ±2^15 (Q16 -> Q4, rounded).
+  static constexpr std::int32_t to_q4(fixed::Q<16> v) {
+    const std::int32_t r = (v.raw() + (1 << 11)) >> 12;  // arithmetic shift (gcc, clang, C++20)
+    return r > 32768 ? 32768 : (r < -32768 ? -32768 : r);
+  }
   /// e^{-x} for x >= 0, integer only (configuration time; uses 64-bit divisions):
   /// e^{-x} = 2^{-k} · e^{-u}, u = frac(x·log2 e)·ln 2 in [0, ln 2), Taylor to u^12
   /// (truncation < 1e-12), result rounded to Q24 (error <= 2^-25 + 1e-9).

@@ -8,4 +8,5 @@ adcs_unit_test(bdot_test
     scaling_test.cpp
     detector_test.cpp
     closed_loop_test.cpp
+    fast_branch_test.cpp
   LIBS adcs_bdot)
