@@ -141,9 +141,8 @@ TEST(Auth, ForgedBitFlippedReplayedAndOtherBoardCommandsAreNeverExecuted) {
     Bytes p = genuine;
     switch (i % 3) {
       case 0: p[rng() % p.size()] ^= static_cast<std::uint8_t>(1U << (rng() % 8)); break;  // one bit flipped
-      case 1:
-        for (std::size_t k = 1; k < p.size(); ++k) p[k] = static_cast<std::uint8_t>(rng());  // forged trailer
-        p[1] = kSessionKeyId;
+      case 1:  // forged trailer: right key id, random sequence number and tag
+        for (std::size_t k = 2; k < p.size(); ++k) p[k] = static_cast<std::uint8_t>(rng());
         break;
       default: p = b.sign(cmd(dict::cmd::kDetumble), dict::kTelecommandPort);  // genuine, signed ...
         p[1 + 1 + 7] ^= 0x01U;  // ... but the sequence number altered (its low bit)

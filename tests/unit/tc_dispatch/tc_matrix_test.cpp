@@ -145,7 +145,8 @@ TEST_P(EveryCommand, AcceptedExactlyInItsStatesOnBothBoards) {
 
 INSTANTIATE_TEST_SUITE_P(TableH1, EveryCommand, ::testing::ValuesIn(kExpected),
                          [](const ::testing::TestParamInfo<Expect>& p) {
-                           return std::string(dict::find_command(p.param.id)->name);
+                           const dict::CommandSpec* c = dict::find_command(p.param.id);
+                           return std::string(c != nullptr ? c->name : "unknown");
                          });
 
 TEST(TableH1, ReferenceCoversTheWholeDictionary) {
