@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -168,6 +169,34 @@ TEST_F(AuthE2e, ForgedCommandsAreNeverAcceptedAndEachRefusalIsCounted) {
   adcs::test::report("F.tcauth.e2e_forged_accepted", static_cast<double>(accepted), "commands", "0", accepted == 0);
   adcs::test::report("F.tcauth.e2e_refusals_counted", static_cast<double>(refused + rejected), "of sent",
                      std::to_string(n).c_str(), refused + rejected == n);
+}
+
+TEST_F(AuthE2e, TheKeyIsNeverReadableThroughTelemetryParametersOrDumps) {
+  // Issue F: "the key is never readable through telemetry". Collect everything the read-only
+  // ports give (telemetry, every parameter id, the buffer) and look for any 4-byte piece of it.
+  Bytes seen;
+  Packet r;
+  const std::uint8_t tlm = 1;
+  ASSERT_TRUE(client_->transact(5, 12, &tlm, 1, 2.0, r));
+  seen.insert(seen.end(), r.data, r.data + r.length);
+  for (int id = 0; id < 256; ++id) {
+    const std::uint8_t get[2] = {1, static_cast<std::uint8_t>(id)};
+    ASSERT_TRUE(client_->transact(5, 11, get, 2, 2.0, r));
+    seen.insert(seen.end(), r.data, r.data + r.length);
+  }
+  const std::uint8_t dump[3] = {1, 0, 0};
+  ASSERT_TRUE(client_->transact(5, 13, dump, 3, 2.0, r));
+  seen.insert(seen.end(), r.data, r.data + r.length);
+  ASSERT_GT(seen.size(), 256U * 3U);
+  std::size_t hits = 0;
+  for (std::size_t k = 0; k + 4 <= key_.key.size(); ++k) {
+    for (std::size_t i = 0; i + 4 <= seen.size(); ++i) {
+      hits += std::equal(key_.key.begin() + static_cast<std::ptrdiff_t>(k), key_.key.begin() + static_cast<std::ptrdiff_t>(k + 4),
+                         seen.begin() + static_cast<std::ptrdiff_t>(i)) ? 1U : 0U;
+    }
+  }
+  EXPECT_EQ(hits, 0U);
+  EXPECT_EQ(telemetry(adcs::dict::tlm::kKeyId), 1U);  // only the id is telemetered
 }
 
 }  // namespace
