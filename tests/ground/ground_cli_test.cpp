@@ -278,6 +278,31 @@ TEST_P(GroundCli, UnsignedAndReplayedCommandsAreRefusedAndCounted) {
   EXPECT_EQ(w.json()["auth_last"], 6);  // modes::AuthResult::Replay
 }
 
+TEST_P(GroundCli, RekeyWithTheRootKeyInstallsANewSessionKey) {
+  const std::string k2 = key_ + "2";
+  std::remove(k2.c_str());
+  std::remove((k2 + ".seq").c_str());
+  ASSERT_EQ(run("keygen " + k2 + " --id 2").rc, 0);
+  ASSERT_EQ(ground("send adcs2 DETUMBLE").rc, 0);  // counter 1 on the node
+  // Signed with the session key instead of the root key: refused.
+  const Out bad = run(bus_ + " --json --root-key " + key_ + " rekey adcs2 " + k2);
+  EXPECT_EQ(bad.rc, 1) << bad.out;
+  const Out r = run(bus_ + " --json --root-key " + root_ + " rekey adcs2 " + k2 + " --floor 1000");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(r.json()["key_id"], 2);
+  const Out old_key = ground("send adcs2 STANDBY");
+  EXPECT_EQ(old_key.rc, 1);
+  EXPECT_NE(old_key.json()["error"].get<std::string>().find("wrong key id"), std::string::npos) << old_key.out;
+  const Out new_key = run(bus_ + " --json --key " + k2 + " send adcs2 STANDBY");
+  EXPECT_EQ(new_key.rc, 0) << new_key.out;
+  const Out w = run(bus_ + " --json watch adcs2 --count 1");
+  EXPECT_EQ(w.json()["key_id"], 2);
+  EXPECT_EQ(w.json()["auth_seq"], 1001);  // floor 1000, then one command
+  EXPECT_EQ(w.json()["state_name"], "STANDBY");
+  std::remove(k2.c_str());
+  std::remove((k2 + ".seq").c_str());
+}
+
 TEST_P(GroundCli, UnsignedRebootIsIgnoredSignedRebootStopsTheNode) {
   ASSERT_EQ(unsigned_ground("reboot adcs2").rc, 0);  // sent, but refused by the node
   EXPECT_EQ(ground("ping adcs2").rc, 0);             // still running
