@@ -98,11 +98,20 @@ CoilFault CoilMonitor::trial(const CoilTrial& t) {
   return fault_;
 }
 
-Supervisor::Supervisor(const SupervisorConfig& c) : cfg_(c), gyro_(c.gyro) {
+Supervisor::Supervisor(const SupervisorConfig& c) : cfg_(c), gyro_(c.gyro) { reset(c); }
+
+void Supervisor::reset(const SupervisorConfig& c) {
+  cfg_ = c;
+  gyro_ = SensorMonitor(c.gyro);
   for (SensorMonitor& m : mag_) m = SensorMonitor(c.mag);
   for (CoilMonitor& m : coil_) m = CoilMonitor(c.coil);
+  for (bool& b : inhibited_) b = false;
+  active_mag_ = 0;
+  mask_ = 0;
   select();
-  events_ = EventQueue<FdiEvent, 16>{};
+  FdiEvent e{};
+  while (events_.pop(e)) {
+  }
 }
 
 void Supervisor::push(FdiEventKind k, int unit, int detail) {

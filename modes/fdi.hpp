@@ -133,6 +133,9 @@ struct SupervisorConfig {
 class Supervisor {
  public:
   explicit Supervisor(const SupervisorConfig& c);
+  /// Back to the constructed state with configuration c, in place (no temporary: the M0
+  /// stack is 2 KB): every latch, inhibit and queued event cleared.
+  void reset(const SupervisorConfig& c);
 
   void mag_sample(int unit, bool read_ok, const std::int32_t b_nT[3]);
   void gyro_sample(bool read_ok, const std::int32_t w_mdps[3]);

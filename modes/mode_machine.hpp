@@ -108,6 +108,8 @@ class ModeMachine {
   using Events = EventQueue<Event, kEventCapacity>;
 
   explicit ModeMachine(const ModeConfig& cfg) : cfg_(cfg) {}
+  /// Replaces the configuration; call before power_on (the firmware loads it from the store).
+  void configure(const ModeConfig& cfg) { cfg_ = cfg; }
 
   void power_on(std::uint64_t t_ms, ResetCause cause, const ModePersist& stored);
   void power_off(std::uint64_t t_ms);

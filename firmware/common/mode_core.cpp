@@ -71,11 +71,8 @@ Status ModeCore::init(TimeUs now_us) {
     mc.diagnostics_enabled = false;  // bench start: straight into DETUMBLE
     boot.detumble_started = 1;
   }
-  machine_ = modes::ModeMachine(mc);
-  sup_ = modes::Supervisor(supervisor_config());
-  modes::FdiEvent drop{};
-  while (sup_.events().pop(drop)) {
-  }
+  machine_.configure(mc);  // in place: no 400-byte temporary on the M0's 2 KB stack
+  sup_.reset(supervisor_config());
   machine_.power_on(ms(now_us), reset_cause_, boot);
   last_mode_ = modes::Mode::Off;
   drain(ms(now_us));
@@ -167,9 +164,7 @@ void ModeCore::drain(std::uint64_t t_ms) {
       l.fault = e;
       log_.push(l);
     }
-    sup_ = modes::Supervisor(supervisor_config());
-    while (sup_.events().pop(e)) {
-    }
+    sup_.reset(supervisor_config());
     diag_periods_ = 0;
     fed_since_entry_ = false;
   }
