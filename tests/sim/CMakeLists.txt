@@ -7,6 +7,10 @@ add_dependencies(sim_scenario_test adcs_sim adcs_montecarlo)
 target_compile_definitions(sim_scenario_test PRIVATE
   ADCS_SIM_BIN="$<TARGET_FILE:adcs_sim>" ADCS_MC_BIN="$<TARGET_FILE:adcs_montecarlo>")
 target_include_directories(sim_scenario_test PRIVATE ${PROJECT_SOURCE_DIR})
+adcs_unit_test(detumble_test SOURCES detumble_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(detumble_test adcs_sim)
+target_compile_definitions(detumble_test PRIVATE ADCS_SIM_BIN="$<TARGET_FILE:adcs_sim>")
+target_include_directories(detumble_test PRIVATE ${PROJECT_SOURCE_DIR})
 adcs_unit_test(sim_env_test SOURCES sim_env_test.cpp LIBS adcs_sim_env)
 adcs_unit_test(sim_config_test SOURCES sim_config_test.cpp LIBS adcs_sim_scenario)
 # Issue F: cold boot / resets / faults through the runner in-process (tests/sim/sim_boot_test.cpp).

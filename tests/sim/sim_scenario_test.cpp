@@ -13,49 +13,15 @@
 #include <sstream>
 #include <string>
 
+#include "tests/sim/sim_run.hpp"
 #include "tests/support/verify.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
-
-const std::string kRoot = ADCS_SOURCE_DIR;
+using namespace adcs::test::sim;
 const std::string kUncontrolled = kRoot + "/host_sim/scenarios/uncontrolled.toml";
 const std::string kDemo = kRoot + "/host_sim/scenarios/demo.toml";
-
-struct Output {
-  int status = -1;
-  std::string text;  // stdout + stderr
-};
-
-Output run(const std::string& cmd) {
-  Output o;
-  std::FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (p == nullptr) return o;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) o.text.append(buf, n);
-  const int st = pclose(p);
-  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-Json read_json(const std::string& path) { return Json::parse(slurp(path)); }
-
-std::string tmpdir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("adcs_sim_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
-}
 
 Json without_timing(Json s) {
   s.erase("wall_time_s");
@@ -64,7 +30,6 @@ Json without_timing(Json s) {
   return s;
 }
 
-std::string sim(const std::string& args) { return std::string(ADCS_SIM_BIN) + " " + args + " --quiet --no-plots"; }
 
 // (a) uncontrolled spacecraft, at rest, AAUSAT-II orbit: 1 orbit in CI, 10 under verify.
 TEST(SimScenario, UncontrolledHoldsSummaryMetrics) {
