@@ -37,7 +37,10 @@ Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
   if (sgp4_.init(tle) != est::Sgp4Error::None) return Status::InvalidArgument;
   est::UkfConfig<float> uc = est::ukf_config_tuned<float>(cfg.gyro_samples_per_step, cfg.magnet_B, cfg.gyro_propagation);
   uc.inertia_C = cfg.inertia_B;
-  for (int i = 0; i < 3; ++i) uc.r_diag[i] = cfg.sun_sigma_rad * cfg.sun_sigma_rad;
+  for (int i = 0; i < 3; ++i) {
+    uc.r_diag[i] = cfg.sun_sigma_rad * cfg.sun_sigma_rad;
+    if (!cfg.gyro_propagation) uc.q_diag[3 + i] = cfg.q_omega;
+  }
   const Status s = ukf_.configure(uc);
   if (!ok(s)) return s;
   cfg_ = cfg;

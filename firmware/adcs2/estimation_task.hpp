@@ -60,6 +60,7 @@ struct EstimationConfig {
   //! the photodiode noise; the six-face rule's 85° cut and the albedo residual add biased
   //! errors of several degrees (sim p95 4.7°), so the sun is weighted down.
   float sun_sigma_rad = 0.0581f;
+  float q_omega = 1e-9f;                  //!< [rad²/s²] rate process noise per step (ukf_tuning.hpp)
   //! Sun source: false = the six photodiodes (seed 001 §3.1.3, default); true = the twelve
   //! tilted cells (seed 000 §5.4, Grubin + least squares) on ADC channels cell_channel0 + k,
   //! V = I · cell_V_per_A, temperature of the cell's face from the sun-panel driver.

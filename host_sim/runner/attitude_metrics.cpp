@@ -42,7 +42,7 @@ Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Sce
   const est::CalendarDate cal = est::calendar_from_jd(env.start_jd_utc());
   const Result<int> leap = est::tai_minus_utc_s(cal);
   c.tai_minus_utc_s = leap.ok() ? leap.value() : 37;
-  c.magnet_B = sc.spacecraft.permanent_magnet_B.cast<float>();
+  c.magnet_B = sc.spacecraft.fixed_dipole_B().cast<float>();  // magnet + residual dipole (measured before flight)
   c.inertia_B = sc.spacecraft.inertia_B.cast<float>();  // nominal (the truth has inertia_error)
   return task.configure(c, &board.adc());
 }

@@ -4,9 +4,10 @@
 // with its drivers, onboard SGP4/IGRF/Sun and the tuned UKF; metrics from
 // host_sim/runner/attitude_metrics (summary.json).
 // The goals (p95 ≤ 1.5° sunlit / ≤ 3° eclipse, max ≤ 3° / 6°, converged within 300 s)
-// are reported with report() and PASS/FAIL honestly; what is asserted are the bounds measured
-// now (+ margin) so a regression fails, plus the robustness items (no covariance reset, no
-// UKF fault, biases recovered). Measured and the open gap: docs/ATTITUDE.md "Closed loop".
+// are reported with report() and PASS/FAIL honestly; the eclipse and convergence goals are
+// asserted, the sunlit ones (not met: photodiode sun vector) as regression bounds, plus the
+// robustness items (no covariance reset, no UKF fault, biases recovered). Measured and the
+// open gap: docs/ATTITUDE.md "Closed loop".
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,16 +50,19 @@ TEST(SimEstimation, SeedTable62ConditionsTwoOrbits) {
   adcs::test::report("G.sim.convergence_after_init", t_conv - t_init, "s", "<= 300 s", t_conv - t_init <= 300.0);
   adcs::test::report("G.sim.sun_vector_p95", sun95, "deg", "(photodiodes, albedo in truth)", true);
   adcs::test::report("G.sim.rate_error_p95", rate95, "deg/s", "(after convergence)", true);
-  // Regression bounds (measured 2026-12-14, seed 7: sunlit p95 1.86 / max 1.96 over the 43 s
-  // after the late convergence at 10066 s, eclipse p95 4.46 / max 4.98, sun p95 4.76, rate p95
-  // 0.046 deg/s): the error stays below 5° after convergence by construction of the metric;
-  // what must not regress is that it converges at all, quickly initialises, and stays sane.
+  // Goals met (measured seed 7: eclipse p95 2.33 / max 3.15°, converged 86 s after init):
+  EXPECT_LE(e95, 3.0);
+  EXPECT_LE(emax, 6.0);
+  EXPECT_LE(t_conv - t_init, 300.0);
   EXPECT_LE(t_init, 60.0);
-  EXPECT_LT(t_conv, 11000.0);
-  EXPECT_LE(num(j["euler_error_max_deg"]["sunlit_after_1000s"]), 6.0);  // seed 5.41
-  EXPECT_LE(num(j["euler_error_max_deg"]["eclipse_after_1000s"]), 9.5);  // seed 9.51
-  EXPECT_LE(sun95, 6.0);
-  EXPECT_LE(rate95, 0.1);
+  // Sunlit goals not met (measured p95 2.66 / max 4.94°, limited by the photodiode sun
+  // vector, docs/ATTITUDE.md): regression bounds, measured + ~20 %.
+  EXPECT_LE(s95, 3.2);
+  EXPECT_LE(smax, 5.0);  // < 5° by the convergence definition
+  EXPECT_LE(num(j["euler_error_max_deg"]["sunlit_after_1000s"]), 5.41);   // seed Table 6.2 last row
+  EXPECT_LE(num(j["euler_error_max_deg"]["eclipse_after_1000s"]), 9.51);  // seed
+  EXPECT_LE(sun95, 5.7);
+  EXPECT_LE(rate95, 0.05);
   EXPECT_EQ(e["p_resets"].get<int>(), 0);
   EXPECT_EQ(e["ukf_fault_steps"].get<int>(), 0);
   EXPECT_EQ(e["inits"].get<int>(), 1);
