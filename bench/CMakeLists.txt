@@ -8,3 +8,6 @@ target_link_libraries(adcs_bench_host PRIVATE adcs_common adcs_est_sgp4 adcs_est
 # Sun-vector algorithms and rate EKF (issue G).
 target_sources(adcs_bench_host PRIVATE host/bench_sun_rate.cpp)
 target_link_libraries(adcs_bench_host PRIVATE adcs_est_sunsensor adcs_est_rate_ekf)
+# One B-dot period, float and Q16 (issue D).
+target_sources(adcs_bench_host PRIVATE host/bench_bdot.cpp)
+target_link_libraries(adcs_bench_host PRIVATE adcs_bdot)
