@@ -102,6 +102,7 @@ class Node final : public FirmwareNode {
   const std::vector<ModeTransition>& transitions() const override { return timeline_; }
   const std::vector<FdiRecord>& fdi_events() const override { return fdi_; }
   void reset(TimeUs t_us, modes::ResetCause cause) override {
+    if (!app_) return;  // an unpowered MCU has nothing to reset
     board_.set_time_us(t_us);
     reset_now(t_us, cause);
   }
@@ -109,7 +110,8 @@ class Node final : public FirmwareNode {
     board_.set_time_us(t_us);
     shutdown(t_us, "power loss");
     board_.sim_watchdog().note_reset(false);
-    power_back_us_ = t_us + static_cast<TimeUs>(off_s * 1e6 + 0.5);
+    const TimeUs back = t_us + static_cast<TimeUs>(off_s * 1e6 + 0.5);
+    power_back_us_ = back > power_back_us_ ? back : power_back_us_;  // overlapping losses merge
   }
   void hang(TimeUs t_us, double hang_s) override {
     hang_until_us_ = t_us + static_cast<TimeUs>(hang_s * 1e6 + 0.5);

@@ -72,6 +72,7 @@ class FirmwareNode {
   /// FDI events (faults latched, magnetometer / driver switches) since the start of the run.
   virtual const std::vector<FdiRecord>& fdi_events() const = 0;
   /// MCU reset now (cause as the reset controller reports it); the board boots at once.
+  /// Nothing happens while the board is unpowered.
   virtual void reset(TimeUs t_us, modes::ResetCause cause) = 0;
   /// Power loss for off_s seconds (brown-out / EPS power cycle); boots with cause Brownout.
   virtual void power_cycle(TimeUs t_us, double off_s) = 0;
