@@ -75,9 +75,16 @@ bool EstimationTask::models(TimeUs now_us) {
   math::Vec3d r_km, v_km_s;
   const est::Sgp4Error e = sgp4_.propagate_jd(utc.day, utc.frac, r_km, v_km_s);
   tm_.sgp4_error = std::uint8_t(e);
-  if (e != est::Sgp4Error::None) return false;
+  tm_.model_faults = 0;
+  if (e != est::Sgp4Error::None) {
+    tm_.model_faults = 1u;
+    return false;
+  }
   if (utc.day != igrf_day_) {
-    if (!ok(igrf_.set_date(decimal_year(utc)))) return false;
+    if (!ok(igrf_.set_date(decimal_year(utc)))) {
+      tm_.model_faults = 2u;
+      return false;
+    }
     igrf_day_ = utc.day;
   }
   const double gmst = est::gmst82_rad(utc);  // UT1 ≈ UTC (|DUT1| < 0.9 s: 0.004° of Earth rotation)
@@ -85,7 +92,10 @@ bool EstimationTask::models(TimeUs now_us) {
   r_N_km_ = r_km.cast<float>();
   const math::Vec3f r_N_m = (r_km * 1000.0).cast<float>();
   const Result<math::Vec3f> b_E = igrf_.field_ecef_nT(dcm_EN * r_N_m);
-  if (!b_E.ok()) return false;
+  if (!b_E.ok()) {
+    tm_.model_faults = 4u;
+    return false;
+  }
   b_N_nT_ = dcm_EN.transpose() * b_E.value();
   const est::JulianDate tt = add_us(utc, (std::int64_t(cfg_.tai_minus_utc_s) * 1000000LL) + 32184000LL);
   const est::SunVector sv = est::sun_N(tt);

@@ -77,7 +77,7 @@ struct EstimationConfig {
 /// Why the estimate is (not) trusted (telemetry).
 enum class EstState : std::uint8_t {
   NotConfigured = 0,  //!< no TLE / epoch
-  NoOrbit,            //!< SGP4 failed (stale or decayed TLE)
+  NoOrbit,            //!< an onboard model failed (telemetry model_faults: SGP4 / IGRF date / field)
   WaitingInit,        //!< no trusted Wahba solution yet (eclipse, parallel vectors, no sensors)
   Running,            //!< filter running, estimate valid
   Degraded,           //!< filter running with a fault this step (see ukf faults)
@@ -101,6 +101,7 @@ struct EstimationTelemetry {
   std::uint8_t sun_flag = 0;                          //!< est::sun::SunFlag of the last sun vector
   std::uint32_t steps = 0, inits = 0, gyro_samples = 0, gyro_invalid = 0;
   std::uint8_t sgp4_error = 0;                        //!< est::Sgp4Error of the last propagation
+  std::uint8_t model_faults = 0;                      //!< bit 0 SGP4, bit 1 IGRF date out of range, bit 2 IGRF field
 };
 
 class EstimationTask {

@@ -1,0 +1,142 @@
+// ADCS2 estimation task (firmware/adcs2/estimation_task) bad input and bookkeeping, with a
+// static board-ADC stand-in (gyros at the null voltage, photodiodes lit for a fixed Sun):
+// malformed TLE refused; no ADC → no init (WaitingInit), never a valid output; a clock 40
+// years past the TLE epoch → NoOrbit with the reason (IGRF date) in telemetry; NaN-free output and
+// 10 Hz gyro bookkeeping when running; eclipse from the onboard model gates the Sun.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "estimation/time/calendar.hpp"
+#include "firmware/adcs2/estimation_task.hpp"
+
+namespace {
+
+using namespace adcs;
+
+constexpr const char* kL1 = "1 32788U 08021F   09279.82913737  .00000416  00000-0  59418-4 0  4779";
+constexpr const char* kL2 = "2 32788  97.9326 342.7215 0016322  34.9001 325.3249 14.81792083 77983";
+
+class StaticAdc final : public hal::Adc {
+ public:
+  Status read(std::uint8_t ch, std::uint16_t& counts) override {
+    double v = 0.0;
+    if (ch <= 2) v = 1.35;  // gyros: zero rate
+    if (ch >= 3 && ch <= 8) {
+      const double s[3] = {0.6, 0.5, 0.62};
+      const int f = ch - 3;
+      const double c = (f % 2 == 0 ? 1.0 : -1.0) * s[f / 2];
+      v = ((c > 0.0 ? c : 0.0) * 170e-6 + 1.7e-6) * 15e3;
+    }
+    if (ch >= 21 && ch <= 26) v = 0.78;  // 28 °C
+    counts = static_cast<std::uint16_t>(v / 3.3 * 65535.0);
+    return Status::Ok;
+  }
+  std::uint8_t resolution_bits() const override { return 16; }
+  std::uint32_t reference_uV() const override { return 3300000u; }
+};
+
+fw::EstimationConfig config(int year, int month, int day, int hour, int minute) {
+  fw::EstimationConfig c;
+  c.tle_line1 = kL1;
+  c.tle_line2 = kL2;
+  est::CalendarDate d;
+  d.year = year; d.month = month; d.day = day; d.hour = hour; d.minute = minute;
+  c.utc_at_t0 = est::jd_from_calendar(d).value();
+  return c;
+}
+
+fw::DetumbleTelemetry mag_at(TimeUs t) {
+  fw::DetumbleTelemetry m;
+  m.b_B_nT[0] = 12000; m.b_B_nT[1] = -20000; m.b_B_nT[2] = 30000;
+  m.b_valid = true;
+  m.b_t_us = t;
+  return m;
+}
+
+void run_seconds(fw::EstimationTask& t, int n, TimeUs& now) {
+  for (int s = 0; s < n; ++s) {
+    for (int i = 0; i < 10; ++i) t.sample_gyro(now + TimeUs(i) * 100000u);
+    now += 1000000u;
+    t.step(now, mag_at(now));
+  }
+}
+
+TEST(EstimationTask, MalformedTleIsRefused) {
+  fw::EstimationTask t;
+  fw::EstimationConfig c = config(2009, 10, 6, 20, 11);
+  char bad[70];
+  for (int i = 0; i < 69; ++i) bad[i] = kL2[i];
+  bad[69] = 0;
+  bad[68] = bad[68] == '7' ? '8' : '7';  // checksum
+  c.tle_line2 = bad;
+  EXPECT_EQ(t.configure(c, nullptr), Status::InvalidArgument);
+  EXPECT_FALSE(t.configured());
+  c.tle_line2 = nullptr;
+  EXPECT_EQ(t.configure(c, nullptr), Status::InvalidArgument);
+  TimeUs now = 0;
+  run_seconds(t, 3, now);
+  EXPECT_FALSE(t.output().valid);
+  EXPECT_EQ(t.telemetry().state, fw::EstState::NotConfigured);
+}
+
+TEST(EstimationTask, NoSensorsNeverInitialises) {
+  fw::EstimationTask t;
+  ASSERT_EQ(t.configure(config(2009, 10, 6, 20, 11), nullptr), Status::Ok);
+  TimeUs now = 0;
+  run_seconds(t, 20, now);
+  EXPECT_FALSE(t.output().valid);
+  EXPECT_EQ(t.telemetry().state, fw::EstState::WaitingInit);
+  EXPECT_EQ(t.telemetry().inits, 0u);
+  EXPECT_EQ(t.telemetry().gyro_invalid, 200u);
+  // The onboard models still run: the field is an IGRF magnitude at ~640 km.
+  const double b = t.model_field_N_nT().cast<double>().norm();
+  EXPECT_GT(b, 15000.0);
+  EXPECT_LT(b, 60000.0);
+}
+
+TEST(EstimationTask, StaleTleGivesNoOrbit) {
+  fw::EstimationTask t;
+  StaticAdc adc;
+  ASSERT_EQ(t.configure(config(2049, 10, 6, 20, 11), &adc), Status::Ok);  // 40 years after epoch
+  TimeUs now = 0;
+  run_seconds(t, 2, now);
+  EXPECT_EQ(t.telemetry().state, fw::EstState::NoOrbit);
+  // 2049 is past IGRF-14's validity (2030): the field model refuses the date (bit 1).
+  EXPECT_EQ(t.telemetry().model_faults, 2u);
+  EXPECT_FALSE(t.output().valid);
+}
+
+TEST(EstimationTask, RunsFiniteWithSensorsAndCountsGyroSamples) {
+  fw::EstimationTask t;
+  StaticAdc adc;
+  ASSERT_EQ(t.configure(config(2009, 10, 6, 20, 11), &adc), Status::Ok);  // sunlit (the sim scenario)
+  TimeUs now = 0;
+  run_seconds(t, 30, now);
+  ASSERT_FALSE(t.telemetry().eclipse);
+  EXPECT_EQ(t.telemetry().inits, 1u);
+  EXPECT_TRUE(t.output().valid);
+  EXPECT_EQ(t.output().t_us, now);
+  EXPECT_EQ(t.telemetry().gyro_samples, 300u);
+  EXPECT_TRUE(std::isfinite(t.output().value.q_BN.norm()));
+  EXPECT_NEAR(t.output().value.q_BN.norm(), 1.0f, 1e-5f);
+  EXPECT_TRUE(t.output().value.omega_BN_B.allFinite());
+  EXPECT_EQ(t.telemetry().p_resets, 0u);
+  EXPECT_TRUE(t.sun_measurement().valid);
+  // Sun vector from the stand-in currents: direction (0.6, 0.5, 0.62) normalised.
+  const math::Vec3f s = math::Vec3f(0.6f, 0.5f, 0.62f).normalized();
+  EXPECT_GT(t.sun_measurement().value.s_B.dot(s), std::cos(0.05f));
+}
+
+TEST(EstimationTask, EclipseFromTheOnboardModelGatesTheSun) {
+  fw::EstimationTask t;
+  StaticAdc adc;
+  ASSERT_EQ(t.configure(config(2009, 10, 6, 19, 54), &adc), Status::Ok);  // TLE epoch: in eclipse
+  TimeUs now = 0;
+  run_seconds(t, 5, now);
+  EXPECT_TRUE(t.telemetry().eclipse);
+  EXPECT_EQ(t.telemetry().state, fw::EstState::WaitingInit);  // Wahba needs the Sun
+  EXPECT_FALSE(t.output().valid);
+}
+
+}  // namespace
