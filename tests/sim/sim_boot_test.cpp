@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -73,7 +74,7 @@ double first_detumble(const Json& tl) {
 TEST(SimBoot, AutonomousDetumbleStartInsideTheWindowDespiteResetsAndDropouts) {
   const int runs = adcs::test::scaled(10, 100);
   double t_min = 1e9, t_max = 0.0, resume_max = 0.0;
-  int inside = 0;
+  int inside = 0, retried = 0, recovered = 0;
   for (int i = 0; i < runs; ++i) {
     Scenario sc = adcs::sim::load_scenario(kBoot);
     sc.seed = 1000U + static_cast<unsigned>(i);
@@ -99,7 +100,18 @@ TEST(SimBoot, AutonomousDetumbleStartInsideTheWindowDespiteResetsAndDropouts) {
     resume_max = std::max(resume_max, resume);
     EXPECT_EQ(j["mode_timeline"].back()[1], "detumble") << i;
     EXPECT_GE(j["resets"].get<int>(), 1) << i;  // a reset during a power loss does nothing
+    bool r = false, v = false;
+    for (const auto& e : j["mode_timeline"]) {
+      r = r || e[2].get<std::string>().find("retried") != std::string::npos;
+      v = v || e[2].get<std::string>().find("working set") != std::string::npos;
+    }
+    retried += r ? 1 : 0;
+    recovered += v ? 1 : 0;
   }
+  // The dropouts placed inside DIAGNOSTICS must exercise both accommodations.
+  EXPECT_GT(retried + recovered, 0);
+  std::printf("runs with a diagnostics retry: %d, with a unit dropped in DIAGNOSTICS: %d (of %d)\n", retried,
+              recovered, runs);
   const double pct = 100.0 * inside / runs;
   adcs::test::report("F.sim.boot_start_inside_30_45min", pct, "%", "100 % of runs", inside == runs);
   adcs::test::report("F.sim.boot_start_min", t_min, "s", ">= 1800 s", t_min >= kMin_s);
