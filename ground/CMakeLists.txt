@@ -2,10 +2,11 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(adcs_ground_lib STATIC client.cpp dict_lookup.cpp session.cpp verbs_basic.cpp
-            verbs_dict.cpp verbs_data.cpp verbs_keys.cpp)
+            verbs_dict.cpp verbs_data.cpp verbs_keys.cpp verbs_log.cpp)
 adcs_host_flags(adcs_ground_lib)
 target_include_directories(adcs_ground_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(adcs_ground_lib PUBLIC adcs_can_protocol adcs_can_host adcs_tc_dispatch nlohmann_json::nlohmann_json)
+target_compile_definitions(adcs_ground_lib PRIVATE ADCS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_dump.py")
 
 add_executable(adcs_ground ground_main.cpp)
 adcs_host_flags(adcs_ground)

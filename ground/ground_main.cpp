@@ -94,12 +94,26 @@ int main(int argc, char** argv) {
   watch->add_option("--period", period, "seconds between samples")->check(CLI::Range(0.05, 3600.0))->capture_default_str();
   watch->add_option("--count", count, "samples (0: until Ctrl-C)");
   watch->callback([&] { action = [&](Session& s) { return verb_watch(s, node, period, count); }; });
-  auto* dump = app.add_subcommand("dump", "download a buffer to CSV: dump NODE [BUFFER] [-o FILE]");
+  auto* dump = app.add_subcommand("dump", "download the ring log (default), the SAMPLE capture or a dictionary "
+                                           "buffer: dump NODE [log|sample|BUFFER] [-o DIR|FILE] [--no-plot]");
   nodeopt(dump);
-  a1 = "housekeeping";
-  dump->add_option("BUFFER", a1, "buffer name")->capture_default_str();
-  dump->add_option("-o,--out", a2, "CSV file (default: stdout)");
-  dump->callback([&] { action = [&](Session& s) { return verb_dump(s, node, a1, a2); }; });
+  a1 = "log";
+  bool no_plot = false;
+  dump->add_option("SOURCE", a1, "log (ring log in flash), sample (SAMPLE capture) or a dictionary buffer name")
+      ->capture_default_str();
+  dump->add_option("-o,--out", a2, "log/sample: directory for NODE_SOURCE.csv/.png; buffer: CSV file (default: stdout)");
+  dump->add_flag("--no-plot", no_plot, "log/sample: CSV only");
+  dump->callback([&] {
+    action = [&](Session& s) {
+      return a1 == "log" || a1 == "sample" ? verb_log_dump(s, node, a1, a2, !no_plot) : verb_dump(s, node, a1, a2);
+    };
+  });
+  auto* sample = app.add_subcommand("sample", "download the SAMPLE capture (start it with 'send NODE SAMPLE SECONDS'): "
+                                              "sample NODE [-o DIR] [--no-plot]");
+  nodeopt(sample);
+  sample->add_option("-o,--out", a2, "directory for NODE_sample.csv/.png (default: CSV to stdout)");
+  sample->add_flag("--no-plot", no_plot, "CSV only");
+  sample->callback([&] { action = [&](Session& s) { return verb_log_dump(s, node, "sample", a2, !no_plot); }; });
   auto* ts = app.add_subcommand("time-sync", "set the node's UTC from this machine's clock (TIME_SYNC)");
   nodeopt(ts);
   ts->callback([&] { action = [&](Session& s) { return verb_time_sync(s, node); }; });

@@ -63,6 +63,9 @@ int verb_get(Session& s, const std::string& node, const std::string& param);
 int verb_set(Session& s, const std::string& node, const std::string& param, const std::string& value);
 int verb_watch(Session& s, const std::string& node, double period_s, int count);
 int verb_dump(Session& s, const std::string& node, const std::string& buffer, const std::string& out);
+/// Ring log ("log") or SAMPLE capture ("sample") to out_dir/<node>_<source>.csv (+ .png).
+int verb_log_dump(Session& s, const std::string& node, const std::string& source, const std::string& out_dir,
+                  bool make_plot);
 int verb_time_sync(Session& s, const std::string& node);
 int verb_tle_upload(Session& s, const std::string& node, const std::string& file);
 int verb_keygen(Session& s, const std::string& file, int id);

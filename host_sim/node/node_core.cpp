@@ -152,6 +152,7 @@ void NodeCore::step(std::uint64_t now_us) {
   router_.tick(now_us);
   sys_.free_buffers = static_cast<std::uint32_t>(can_if_.free_rx_slots());
   step_modes(now_us);
+  step_log(now_us);
   if (now_us >= next_sample_us_) {
     next_sample_us_ = now_us + 1000000u;
     if (st_.sample_remaining_s > 0u) {
@@ -190,6 +191,7 @@ void NodeCore::start_sample(std::uint64_t now_us) {
   st_.sample_requested = false;
   st_.buffers[0].clear();
   st_.sample_remaining_s = st_.sample_request;
+  sample_.start(st_.sample_request, now_us / 1000u);
   if (st_.sample_remaining_s > 0u) {
     --st_.sample_remaining_s;
     record_rows(now_us);  // first row now, then one per second

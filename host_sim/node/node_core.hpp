@@ -18,10 +18,13 @@
 #include "firmware/common/board_app.hpp"
 #include "hal/can.hpp"
 #include "hal/nvm.hpp"
+#include "host_sim/node/log_wire.hpp"
 #include "host_sim/node/node_state.hpp"
 #include "host_sim/node/node_target.hpp"
 #include "modes/mode_machine.hpp"
 #include "modes/param_store.hpp"
+#include "modes/ring_log.hpp"
+#include "modes/sample_capture.hpp"
 #include "modes/tc_auth.hpp"
 #include "modes/tc_dispatch.hpp"
 
@@ -37,6 +40,8 @@ struct NodeConfig {
   modes::RateInput rate{};              //!< fixed |ω| fed to the mode machine (no sensors here)
   modes::DiagResult diag = modes::DiagResult::Pass;  //!< what DIAGNOSTICS reports (no devices)
 };
+
+inline constexpr std::size_t kSampleRows = 128;  //!< SAMPLE capture capacity (3.3 KB RAM)
 
 enum class Request : std::uint8_t { None, Reboot, Shutdown };
 
@@ -71,6 +76,12 @@ class NodeCore {
   /// One pass: drain CAN, route, dispatch, step the mode machine, persist, sample buffers.
   void step(std::uint64_t now_us);
 
+  /// Log a record every period_ms into the ring log on `flash` (mounted here: the oldest
+  /// record and the head are found again after a power loss). docs/MODES.md "Logging".
+  [[nodiscard]] Status attach_log(hal::ExternalFlash& flash, const modes::RingLogConfig& cfg,
+                                  std::uint32_t period_ms);
+  const modes::RingLog& ring_log() const { return log_; }
+
   Request pending_request() const;
   const NodeState& state() const { return st_; }
   modes::Mode mode() const { return mm_.mode(); }
@@ -92,6 +103,9 @@ class NodeCore {
   void record_rows(std::uint64_t now_us);
   void step_modes(std::uint64_t now_us);
   void start_sample(std::uint64_t now_us);
+  void step_log(std::uint64_t now_us);
+  LogFields log_fields(std::uint64_t now_us) const;
+  void handle_log_dump(const csp::Packet& req, csp::Packet& reply);
 
   NodeConfig cfg_;
   NodeSystem sys_;
@@ -113,6 +127,10 @@ class NodeCore {
   std::uint8_t hdr_[modes::kAuthHeaderSize]{};
   std::uint64_t next_sample_us_ = 0;
   std::uint64_t next_scrub_us_ = 0;
+  modes::RingLog log_{};
+  modes::SampleCapture<kSampleRows> sample_{};
+  std::uint32_t log_period_ms_ = 1000;  //!< [ms]
+  std::uint64_t next_log_us_ = 0;
 };
 
 }  // namespace adcs::node

@@ -25,6 +25,7 @@
 #include "firmware/adcs2/adcs2_app.hpp"
 #include "hal/host/can/can_backend.hpp"
 #include "hal/host/host_clock.hpp"
+#include "host_sim/devices/sim_flash.hpp"
 #include "host_sim/node/node_core.hpp"
 
 namespace {
@@ -169,6 +170,16 @@ int run(const Options& o, const adcs::dict::NodeSpec& spec, char** argv) {
     }
   }
   node.set_app_counters(&app.counters());
+  // One-orbit ring log in the board's external flash (H.2.4: ADCS1 ≈1.3 MB at 10 Hz, ADCS2
+  // ≈1 MB at 1 Hz), a RAM model here (lost at exit, like the default EEPROM).
+  const bool adcs1 = cfg.board == adcs::modes::Board::Adcs1;
+  adcs::sim::SimExternalFlash flash;  // 2 MiB, 4 KiB sectors
+  const adcs::modes::RingLogConfig log_cfg{0, adcs::modes::log_sectors_for(adcs1 ? 1300000u : 1000000u,
+                                                                           flash.sector_size())};
+  if (!adcs::ok(node.attach_log(flash, log_cfg, adcs1 ? 100u : 1000u))) {
+    std::fprintf(stderr, "adcs_node: cannot mount the ring log\n");
+    return 1;
+  }
   std::printf("adcs_node: ready board=%s address=%u csp=v%d bus=%s dictionary=0x%08X key_id=%u\n", spec.name,
               cfg.address, o.version, bus->describe().c_str(), adcs::dict::kDictionaryHash, node.key_id());
   std::fflush(stdout);

@@ -82,6 +82,10 @@ void NodeCore::record_rows(std::uint64_t now_us) {
 }
 
 void NodeCore::handle_dump(const csp::Packet& req, csp::Packet& reply) {
+  if (req.length == 5u && (req.data[0] == kDumpLog || req.data[0] == kDumpSample)) {
+    handle_log_dump(req, reply);
+    return;
+  }
   const dict::BufferSpec* spec = req.length == 3u ? dict::find_buffer(req.data[0]) : nullptr;
   if (spec == nullptr) {
     put_header(reply, req.length > 0u ? req.data[0] : 0u,
