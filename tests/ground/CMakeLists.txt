@@ -32,3 +32,9 @@ adcs_unit_test(eps_e2e_test SOURCES eps_e2e_test.cpp LIBS nlohmann_json::nlohman
 target_compile_definitions(eps_e2e_test PRIVATE ADCS_NODE_BIN="$<TARGET_FILE:adcs_node>"
   ADCS_GROUND_BIN="$<TARGET_FILE:adcs_ground>" ADCS_EPS_BIN="$<TARGET_FILE:adcs_eps>")
 add_dependencies(eps_e2e_test adcs_node adcs_ground adcs_eps)
+
+# Issue F deliverable 6: ring log and SAMPLE capture downloaded and plotted by the ground tool.
+adcs_unit_test(log_e2e_test SOURCES log_e2e_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(log_e2e_test PRIVATE ADCS_NODE_BIN="$<TARGET_FILE:adcs_node>"
+  ADCS_GROUND_BIN="$<TARGET_FILE:adcs_ground>")
+add_dependencies(log_e2e_test adcs_node adcs_ground)

@@ -1,0 +1,222 @@
+// Ring log and SAMPLE capture end to end on the udp loopback bus: an adcs_node process
+// (ADCS2: one log record per second, fixed rate 100 mdeg/s) and the adcs_ground tool:
+// dump NODE log / sample NODE -> CSV (columns of ground/verbs_log.cpp), plot only when
+// Debian's /usr/bin/python3 with matplotlib is present. References: the node's command line
+// (rate, board), Table H.1 (SAMPLE takes DURATION seconds), docs/MODES.md "Logging".
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Out {
+  int rc = -1;
+  std::string out;
+  nlohmann::json json() const { return nlohmann::json::parse(out.substr(0, out.find('\n')), nullptr, false); }
+};
+
+Out run(const std::string& args) {
+  const std::string cmd = std::string(ADCS_GROUND_BIN) + " " + args + " 2>/dev/null";
+  Out r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+// Same bus-claim scheme as ground_cli_test (flock per port, first free one wins).
+int claim_port(int& lock_fd) {
+  for (int k = 0; k < 200; ++k) {
+    const int port = 29200 + 16 * k;
+    const std::string path = "/tmp/adcs-ground-test-" + std::to_string(port) + ".lock";
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      lock_fd = fd;
+      return port;
+    }
+    if (fd >= 0) ::close(fd);
+  }
+  return -1;
+}
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path, std::string& header) {
+  std::ifstream f(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(f, header);
+  while (std::getline(f, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+enum Col { kSeq, kUptime, kUnix, kMode, kModeName, kOmega, kRateValid, kTimeValid, kCycles, kAccepted, kBoot, kNCols };
+
+class LogE2e : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    port_ = claim_port(lock_fd_);
+    ASSERT_GT(port_, 0) << "no free test bus";
+    const std::string tag = "/tmp/adcs-log-test-" + std::to_string(port_);
+    key_ = tag + ".key";
+    dir_ = tag + ".d";
+    std::remove(key_.c_str());
+    std::remove((key_ + ".seq").c_str());
+    ASSERT_EQ(std::system(("rm -rf '" + dir_ + "'").c_str()), 0);
+    ASSERT_EQ(run("keygen " + key_ + " --id 1").rc, 0);
+    bus_ = "--bus udp:" + std::to_string(port_);
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    pid_ = ::fork();
+    ASSERT_GE(pid_, 0);
+    if (pid_ == 0) {
+      ::dup2(fds[1], 1);
+      ::close(fds[0]);
+      const std::string bus = "udp:" + std::to_string(port_);
+      ::execl(ADCS_NODE_BIN, ADCS_NODE_BIN, "--board", "adcs2", "--bus", bus.c_str(), "--provision-key",
+              key_.c_str(), "--rate-mdps", "100", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    std::string got;
+    pollfd pfd{fds[0], POLLIN, 0};
+    while (got.find('\n') == std::string::npos && ::poll(&pfd, 1, 20000) > 0) {
+      char c[256];
+      const ssize_t n = ::read(fds[0], c, sizeof c);
+      if (n <= 0) break;
+      got.append(c, static_cast<std::size_t>(n));
+    }
+    ::close(fds[0]);
+    ASSERT_NE(got.find("adcs_node: ready board=adcs2"), std::string::npos) << got;
+  }
+
+  void TearDown() override {
+    if (pid_ > 0) {
+      int st = 0;
+      ::kill(pid_, SIGTERM);
+      EXPECT_EQ(::waitpid(pid_, &st, 0), pid_);
+      EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << "node exit status " << st;
+    }
+    std::remove(key_.c_str());
+    std::remove((key_ + ".seq").c_str());
+    (void)std::system(("rm -rf '" + dir_ + "'").c_str());
+    if (lock_fd_ >= 0) ::close(lock_fd_);
+  }
+
+  Out ground(const std::string& args) { return run(bus_ + " --json --key " + key_ + " " + args); }
+
+  // Download `source` until pred(rows) holds (bounded: 60 tries, 0.25 s apart; no timing asserted).
+  template <class Pred>
+  std::vector<std::vector<std::string>> download_until(const std::string& source, Pred pred, std::string& header) {
+    std::vector<std::vector<std::string>> rows;
+    for (int k = 0; k < 60; ++k) {
+      const Out d = ground("dump adcs2 " + source + " -o " + dir_ + " --no-plot");
+      EXPECT_EQ(d.rc, 0) << d.out;
+      if (d.rc != 0) break;
+      EXPECT_EQ(d.json()["csv"], dir_ + "/adcs2_" + source + ".csv");
+      rows = read_csv(dir_ + "/adcs2_" + source + ".csv", header);
+      EXPECT_EQ(d.json()["rows"].get<std::size_t>(), rows.size());
+      if (pred(rows)) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    return rows;
+  }
+
+  int port_ = 0;
+  std::string bus_, key_, dir_;
+  pid_t pid_ = -1;
+  int lock_fd_ = -1;
+};
+
+const char* kHeader =
+    "seq,uptime_s,unix_s,mode,mode_name,omega_dps,rate_valid,time_valid,control_cycles,commands_accepted,boot_count";
+
+TEST_F(LogE2e, RingLogDownloadHoldsOneRecordPerSecondInOrder) {
+  ASSERT_EQ(ground("send adcs2 SAMPLE 2").rc, 0);  // one accepted command, seen in the log
+  std::string header;
+  const auto rows = download_until("log", [](const auto& r) {
+    return r.size() >= 3 && r.back().size() == kNCols && r.back()[kAccepted] == "1";
+  }, header);
+  EXPECT_EQ(header, kHeader);
+  ASSERT_GE(rows.size(), 3u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), static_cast<std::size_t>(kNCols));
+    EXPECT_EQ(std::stoul(rows[i][kSeq]), i + 1) << "no gap, oldest first";
+    EXPECT_EQ(rows[i][kModeName], "IDLE");             // diagnostics pass, nobody commanded a mode
+    EXPECT_EQ(rows[i][kOmega], "0.100");               // --rate-mdps 100
+    EXPECT_EQ(rows[i][kRateValid], "1");
+    EXPECT_EQ(rows[i][kTimeValid], "0");               // no TIME_SYNC
+    EXPECT_EQ(rows[i][kUnix], "0");
+    EXPECT_EQ(rows[i][kBoot], "1");                    // first boot of a fresh EEPROM
+    if (i > 0) {                                       // ADCS2 log period 1 s (H.2.4: 1 Hz)
+      EXPECT_GE(std::stod(rows[i][kUptime]) - std::stod(rows[i - 1][kUptime]), 0.999);
+      EXPECT_GE(std::stoul(rows[i][kCycles]), std::stoul(rows[i - 1][kCycles]));
+    }
+  }
+  EXPECT_EQ(rows.back()[kAccepted], "1");
+}
+
+TEST_F(LogE2e, SampleCapturesDurationSecondsThenStops) {
+  std::string header;
+  auto rows = download_until("sample", [](const auto&) { return true; }, header);
+  EXPECT_EQ(header, kHeader);
+  EXPECT_TRUE(rows.empty()) << "no SAMPLE yet";
+  // Unsigned SAMPLE: mutating, refused.
+  EXPECT_EQ(run(bus_ + " --json send adcs2 SAMPLE 2").rc, 1);
+  ASSERT_EQ(ground("send adcs2 SAMPLE 2").rc, 0);
+  rows = download_until("sample", [](const auto& r) { return r.size() >= 2; }, header);
+  ASSERT_EQ(rows.size(), 2u);
+  // Wait until the log is past the end of the capture, then the capture is still 2 rows.
+  const double t_end = std::stod(rows[0][kUptime]) + 2.5;
+  (void)download_until("log", [&](const auto& r) { return !r.empty() && std::stod(r.back()[kUptime]) > t_end; }, header);
+  // The `sample` verb is the same download.
+  const Out d = ground("sample adcs2 -o " + dir_ + " --no-plot");
+  ASSERT_EQ(d.rc, 0) << d.out;
+  EXPECT_EQ(d.json()["rows"], 2);
+  rows = read_csv(dir_ + "/adcs2_sample.csv", header);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0][kSeq], "1");
+  EXPECT_EQ(rows[1][kSeq], "2");
+  EXPECT_GE(std::stod(rows[1][kUptime]) - std::stod(rows[0][kUptime]), 0.999);  // 1 s period
+  EXPECT_EQ(rows[0][kAccepted], "1");  // recorded after SAMPLE itself was accepted
+}
+
+TEST_F(LogE2e, PlotWhenDebianMatplotlibIsPresent) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "/usr/bin/python3 with matplotlib not available";
+  }
+  std::string header;
+  (void)download_until("log", [](const auto& r) { return r.size() >= 2; }, header);
+  const Out d = ground("dump adcs2 -o " + dir_);
+  ASSERT_EQ(d.rc, 0) << d.out;
+  ASSERT_TRUE(d.json()["plot"].is_string()) << d.out;
+  std::ifstream png(d.json()["plot"].get<std::string>(), std::ios::binary);
+  char sig[8]{};
+  png.read(sig, 8);
+  EXPECT_EQ(std::string(sig, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+}  // namespace
