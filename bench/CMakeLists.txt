@@ -11,3 +11,6 @@ target_link_libraries(adcs_bench_host PRIVATE adcs_est_sunsensor adcs_est_rate_e
 # One B-dot period, float and Q16 (issue D).
 target_sources(adcs_bench_host PRIVATE host/bench_bdot.cpp)
 target_link_libraries(adcs_bench_host PRIVATE adcs_bdot)
+# One pointing control step and the ground-station reference (issue H).
+target_sources(adcs_bench_host PRIVATE host/bench_pointing.cpp)
+target_link_libraries(adcs_bench_host PRIVATE adcs_pointing)

@@ -1,1 +1,2 @@
 add_subdirectory(bdot)
+add_subdirectory(pointing)

@@ -1,0 +1,10 @@
+# tests for control/pointing (issue H): references against independent numbers, controller
+# properties, rate guard, and a closed loop on the true state (pointing_sim.hpp).
+adcs_unit_test(pointing_test
+  SOURCES
+    nadir_test.cpp
+    ground_station_test.cpp
+    sun_inertial_test.cpp
+    controller_test.cpp
+    closed_loop_test.cpp
+  LIBS adcs_pointing)
