@@ -11,7 +11,7 @@ inline constexpr const char* kCommandHelp[] = {
     "Switch to TEST state if in STANDBY state (runs the uploaded TEST_SEQ).",
     "Switch to POINTING state if in DETUMBLE state, only if the angular rate is below omega_hys1 (or, without a rate, the detumble detector says detumbled).",
     "Start-up diagnostics guard: 1 runs the diagnostics test at start-up (default), 0 skips it. Saved in EEPROM.",
-    "Restart the housekeeping buffer and record one row per second for DURATION seconds (download it with 'dump').",
+    "Capture DURATION seconds of log records into RAM (one per second, or ceil(DURATION/128) s apart; download with 'sample NODE') and restart the housekeeping buffer ('dump NODE housekeeping'). docs/MODES.md Logging.",
     "Magnetorquer set to use: 1 without iron core (default), 2 with iron core. Saved in EEPROM.",
     "Enable magnetorquer driver DRIVER (1..9), overriding the supervisor. Saved in EEPROM (drivers_enabled). Not during DIAGNOSTICS (its coil test owns the drivers).",
     "Disable magnetorquer driver DRIVER (1..9). Saved in EEPROM (drivers_enabled). Not during DIAGNOSTICS.",

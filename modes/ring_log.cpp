@@ -97,7 +97,7 @@ Status RingLog::mount(hal::ExternalFlash& flash, const RingLogConfig& cfg) {
   head_ = (newest + 1u) % slots_;
   used_ = 1;  // placeholder so skip_nonblank() moves head only; tail is set below
   tail_ = newest;
-  (void)skip_nonblank();
+  skip_nonblank();
   // Oldest: the first valid slot walking from the sector after the head's (the head's own
   // sector past the head holds only slots already given up) up to the head.
   const std::size_t start = head_ % per_sector_ == 0u ? head_ : ((sector_of(head_) + 1u) % sectors_) * per_sector_;
@@ -127,22 +127,21 @@ void RingLog::advance_head() {
 
 // Step over non-blank slots inside the head's sector (torn writes, survivors of a cut erase);
 // a sector start is erased by open_slot() instead.
-Status RingLog::skip_nonblank() {
+void RingLog::skip_nonblank() {
   for (std::size_t k = 0; k < per_sector_ && head_ % per_sector_ != 0u; ++k) {
     LogRecord r;
     bool blank = false;
     (void)read_slot(head_, r, blank);
     if (blank) {
-      return Status::Ok;
+      return;
     }
     advance_head();
     ++cnt_.skipped_slots;
   }
-  return Status::Ok;
 }
 
 Status RingLog::open_slot() {
-  (void)skip_nonblank();
+  skip_nonblank();
   if (head_ % per_sector_ != 0u) {
     return Status::Ok;
   }

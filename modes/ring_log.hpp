@@ -73,8 +73,8 @@ class RingLog {
   std::size_t addr(std::size_t slot) const { return base_ + slot * kSlotSize; }
   std::size_t sector_of(std::size_t slot) const { return slot / per_sector_; }
   bool read_slot(std::size_t slot, LogRecord& r, bool& blank);
-  Status skip_nonblank();
-  Status open_slot();
+  void skip_nonblank();
+  [[nodiscard]] Status open_slot();
   void advance_head();
 
   hal::ExternalFlash* flash_ = nullptr;
