@@ -67,6 +67,18 @@ struct Result {
   int samples = 0;
 };
 
+// Draws in a fixed order (argument evaluation order differs between gcc and clang).
+template <class D>
+inline Vec3d draw3(std::mt19937& rng, D& d) {
+  const double a = d(rng), b = d(rng), c = d(rng);
+  return Vec3d(a, b, c);
+}
+template <class D>
+inline Quatd draw4(std::mt19937& rng, D& d) {
+  const double w = d(rng), x = d(rng), y = d(rng), z = d(rng);
+  return Quatd(w, x, y, z);
+}
+
 inline double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -77,13 +89,25 @@ inline double percentile(std::vector<double> v, double p) {
 /// From a detumbled state (random attitude, |ω_i| ≤ 0.3 deg/s), nadir pointing until
 /// acquisition (at most acq_orbits orbits), then `orbits` orbits of statistics.
 inline Result run_nadir(const PointingConfig& cfg, unsigned seed, double orbits = 3.0,
-                        double acq_orbits = 4.0, Vec3d m_pm_B = Vec3d(0, 0, -0.003)) {
+                        double acq_orbits = 4.0, Vec3d m_pm_B = Vec3d(0, 0, -0.003),
+                        double start_offset_deg = -1.0) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u11(-1.0, 1.0);
   Body body;
-  body.q_BN = math::normalized(Quatd(n01(rng), n01(rng), n01(rng), n01(rng)));
-  body.w_B = Vec3d(u11(rng), u11(rng), u11(rng)) * 0.3 * kDeg;
+  body.q_BN = math::normalized(draw4(rng, n01));
+  body.w_B = draw3(rng, u11) * 0.3 * kDeg;
+  if (start_offset_deg >= 0) {  // near the reference: orbit frame turned about (1,1,1), orbit rate
+    Vec3d r0, v0;
+    orbit(0, r0, v0);
+    NavInput n0;
+    n0.r_N_km = (r0 * 1e-3).cast<float>();
+    n0.v_N_km_s = (v0 * 1e-3).cast<float>();
+    n0.valid = true;
+    const Quatd q_RN = nadir_reference(n0).value.q_RN.cast<double>();
+    body.q_BN = math::compose(math::from_axis_angle(Vec3d(1, 1, 1).normalized(), start_offset_deg * kDeg), q_RN);
+    body.w_B = math::rotate(body.q_BN, math::rotate(math::inverse(q_RN), Vec3d(0, -mean_motion(), 0)));
+  }
   const Vec3d sun_N = Vec3d(0.2, -0.9, 0.4).normalized();
   const double T = orbit_period(), dt = 0.1;
   Result res;
@@ -107,7 +131,7 @@ inline Result run_nadir(const PointingConfig& cfg, unsigned seed, double orbits 
       PointingInput in;
       in.q_BN = body.q_BN.cast<float>();
       in.omega_BN_B = body.w_B.cast<float>();
-      in.b_B_uT = (b_B * 1e6 + 0.05 * Vec3d(n01(rng), n01(rng), n01(rng))).cast<float>();
+      in.b_B_uT = (b_B * 1e6 + 0.05 * draw3(rng, n01)).cast<float>();
       in.valid = true;
       in.r_N_km = nav.r_N_km;
       in.r_valid = true;
