@@ -19,7 +19,7 @@ LogFields NodeCore::log_fields(std::uint64_t now_us) const {
   f.mode = static_cast<std::uint8_t>(mm_.mode());
   f.rate_valid = cfg_.rate.valid;
   f.time_valid = st_.time_valid;
-  f.omega_mdps = cfg_.rate.omega_mdps;
+  f.omega_mdps = cfg_.rate.valid ? cfg_.rate.omega_mdps : 0;  // 0 with rate_valid = 0
   f.control_cycles = sys_.app != nullptr ? sys_.app->control_cycles : 0u;
   f.commands_accepted = static_cast<std::uint16_t>(tc_.counters().accepted);
   f.boot_count = static_cast<std::uint16_t>(mm_.persist().boot_count);
