@@ -53,3 +53,41 @@ TEST(SampleCapture, ZeroStopsAndRestartEmpties) {
 
 }  // namespace
 }  // namespace adcs::modes
+
+// The node's 22-byte record (host_sim/node/log_wire.hpp): every field round-trips, incl. a
+// negative rate and the u16 counters' top values.
+#include "host_sim/node/log_wire.hpp"
+
+namespace adcs::node {
+namespace {
+
+TEST(LogWire, RecordRoundTrips) {
+  LogFields f;
+  f.uptime_ms = 4000000123u;
+  f.unix_s = 1765670400u;  // 2025-12-14 00:00:00 UTC
+  f.mode = 6;
+  f.rate_valid = true;
+  f.time_valid = true;
+  f.omega_mdps = -720000;  // -720 deg/s
+  f.control_cycles = 0x89ABCDEFu;
+  f.commands_accepted = 65535;
+  f.boot_count = 40000;
+  std::uint8_t p[modes::kLogPayload];
+  encode_log(f, p);
+  EXPECT_EQ(p[0], 0xEEu);  // 4000000123 = 0xEE6B287B, big-endian
+  EXPECT_EQ(p[3], 0x7Bu);
+  const LogFields g = decode_log(p);
+  EXPECT_EQ(g.uptime_ms, f.uptime_ms);
+  EXPECT_EQ(g.unix_s, f.unix_s);
+  EXPECT_EQ(g.mode, 6);
+  EXPECT_TRUE(g.rate_valid);
+  EXPECT_TRUE(g.time_valid);
+  EXPECT_EQ(g.omega_mdps, -720000);
+  EXPECT_EQ(g.control_cycles, 0x89ABCDEFu);
+  EXPECT_EQ(g.commands_accepted, 65535);
+  EXPECT_EQ(g.boot_count, 40000);
+  EXPECT_EQ(kLogReplyHeader + kLogPerReply * kLogWireRecord, 245u);  // <= CSP MTU 256
+}
+
+}  // namespace
+}  // namespace adcs::node
