@@ -94,18 +94,20 @@ TEST(Detumble, Tumble720RecoversWithinThreeDays) {
 
 // Seed 001 Table 7.2: with one axis of coils lost (and the magnet) all three rates still
 // fall and z ends antiparallel to the field (the −z magnet as a compass); with only the z
-// coil and the magnet x and y are damped while the z spin decays slowly.
+// coil and the magnet x and y are damped while the z spin decays slowly (through the products
+// of inertia): z aligns only once ω_z < ~1.4 deg/s, after ~120 orbits (150 under verify).
 TEST(Detumble, ActuatorSubsetsOfTable72) {
-  struct Case { const char* name; const char* lost; int stable_min; bool aligned; };
-  std::vector<Case> cases = {{"xyp", "[\"z\"]", 3, true}, {"zp", "[\"x\",\"y\"]", 2, false}};
+  struct Case { const char* name; const char* lost; int stable_min; bool aligned; double orbits; };
+  std::vector<Case> cases = {{"xyp", "[\"z\"]", 3, true, 3.0}, {"zp", "[\"x\",\"y\"]", 2, false, 3.0}};
   if (full_size()) {
-    cases.push_back({"xzp", "[\"y\"]", 3, true});
-    cases.push_back({"yzp", "[\"x\"]", 3, true});
+    cases = {{"xyp", "[\"z\"]", 3, true, 6.0},
+             {"xzp", "[\"y\"]", 3, true, 6.0},
+             {"yzp", "[\"x\"]", 3, true, 6.0},
+             {"zp", "[\"x\",\"y\"]", 2, true, 150.0}};
   }
-  const double orbits = full_size() ? 6.0 : 3.0;
   for (const Case& c : cases) {
     const Json s = run_case("detumble.toml", {std::string("actuators.coil_axes_lost=") + c.lost},
-                            std::string("t72_") + c.name, orbits * 5827.1);
+                            std::string("t72_") + c.name, c.orbits * 5827.1);
     const Json& r = s["rate_rms_deg_s_per_orbit"];
     ASSERT_GE(r.size(), 3u) << c.name;
     const Json& first = r.front();
