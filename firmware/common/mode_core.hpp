@@ -91,7 +91,7 @@ class RamNvm final : public hal::Nvm {  // NOLINT(cppcoreguidelines-virtual-clas
   Status write_page(std::size_t offset, const std::uint8_t* data, std::size_t len) override;
 
  private:
-  std::uint8_t mem_[kPageSize * kPages];
+  std::uint8_t mem_[kPageSize * kPages]{};
 };
 
 class ModeCore {
