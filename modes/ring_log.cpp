@@ -110,6 +110,9 @@ Status RingLog::mount(hal::ExternalFlash& flash, const RingLogConfig& cfg) {
       break;
     }
   }
+  if (slots_ == 0u) {
+    return Status::InvalidArgument;  // unreachable (checked above); keeps the analyzer's path sound
+  }
   used_ = (head_ + slots_ - tail_) % slots_;
   if (used_ == 0u) {
     used_ = slots_;  // every slot holds a record
