@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/ground/test_bus.hpp"
 #include "ground/client.hpp"
 #include "ground/key_file.hpp"
 #include "modes/tc_auth.hpp"
@@ -29,24 +30,11 @@ namespace {
 using adcs::csp::Packet;
 using Bytes = std::vector<std::uint8_t>;
 
-int claim_port(int& lock_fd) {  // same scheme and lock files as ground_cli_test.cpp
-  for (int k = 0; k < 200; ++k) {
-    const int port = 29200 + 16 * k;
-    const std::string path = "/tmp/adcs-ground-test-" + std::to_string(port) + ".lock";
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      lock_fd = fd;
-      return port;
-    }
-    if (fd >= 0) ::close(fd);
-  }
-  return -1;
-}
 
 class AuthE2e : public ::testing::Test {
  protected:
   void SetUp() override {
-    port_ = claim_port(lock_fd_);
+    port_ = adcs::test::ground::claim_port(lock_fd_);
     ASSERT_GT(port_, 0);
     key_path_ = "/tmp/adcs-auth-e2e-" + std::to_string(port_) + ".key";
     std::remove(key_path_.c_str());
@@ -66,15 +54,7 @@ class AuthE2e : public ::testing::Test {
       ::_exit(127);
     }
     ::close(fds[1]);
-    std::string got;
-    pollfd pfd{fds[0], POLLIN, 0};
-    while (got.find('\n') == std::string::npos && ::poll(&pfd, 1, 20000) > 0) {
-      char c[256];
-      const ssize_t n = ::read(fds[0], c, sizeof c);
-      if (n <= 0) break;
-      got.append(c, static_cast<std::size_t>(n));
-    }
-    ::close(fds[0]);
+    const std::string got = adcs::test::ground::read_first_line(fds[0]);
     ASSERT_NE(got.find("key_id=1"), std::string::npos) << got;
     client_ = std::make_unique<adcs::ground::Client>("udp:" + std::to_string(port_), adcs::csp::Version::V2, 10);
   }

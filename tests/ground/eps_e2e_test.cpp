@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/ground/test_bus.hpp"
+
 namespace {
 
 struct Out {
@@ -37,19 +39,6 @@ Out run(const std::string& args) {
   return r;
 }
 
-int claim_port(int& lock_fd) {  // same scheme and lock files as ground_cli_test.cpp
-  for (int k = 0; k < 200; ++k) {
-    const int port = 29200 + 16 * k;
-    const std::string path = "/tmp/adcs-ground-test-" + std::to_string(port) + ".lock";
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      lock_fd = fd;
-      return port;
-    }
-    if (fd >= 0) ::close(fd);
-  }
-  return -1;
-}
 
 /// Retry a read-only request until the node answers (it needs a moment after power-on).
 Out until_ok(const std::string& args) {
@@ -64,7 +53,7 @@ Out until_ok(const std::string& args) {
 
 TEST(EpsE2e, PowersTheDefaultBoardAndCutsItsPowerOnCommand) {
   int lock = -1;
-  const int port = claim_port(lock);
+  const int port = adcs::test::ground::claim_port(lock);
   ASSERT_GT(port, 0);
   const std::string base = "/tmp/adcs-eps-e2e-" + std::to_string(port);
   const std::string key = base + ".key", eeprom = base + ".adcs2", eps_eeprom = base + ".eps";

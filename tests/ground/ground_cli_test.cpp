@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/ground/test_bus.hpp"
 #include "can_protocol/dictionary/dictionary_gen.hpp"
 
 namespace {
@@ -47,29 +48,11 @@ Out run(const std::string& args) {
   return r;
 }
 
-// A bus of its own per test: ctest runs the tests of this binary in parallel. Bases
-// 29200 + 16k (below 32768, clear of tests/flood's 21000..28999 and the backend tests'
-// 20000..21023), claimed with an flock held until TearDown (first free one wins).
-int claim_port(int& lock_fd) {
-  for (int k = 0; k < 200; ++k) {
-    const int port = 29200 + 16 * k;
-    const std::string path = "/tmp/adcs-ground-test-" + std::to_string(port) + ".lock";
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      lock_fd = fd;
-      return port;
-    }
-    if (fd >= 0) {
-      ::close(fd);
-    }
-  }
-  return -1;
-}
 
 class GroundCli : public ::testing::TestWithParam<int> {
  protected:
   void SetUp() override {
-    port_ = claim_port(lock_fd_);
+    port_ = adcs::test::ground::claim_port(lock_fd_);
     ASSERT_GT(port_, 0) << "no free test bus";
     key_ = "/tmp/adcs-ground-test-" + std::to_string(port_) + ".key";
     root_ = "/tmp/adcs-ground-test-" + std::to_string(port_) + ".root";
@@ -93,17 +76,7 @@ class GroundCli : public ::testing::TestWithParam<int> {
     }
     ::close(fds[1]);
     // Wait for the ready line (bounded: the node prints it once it listens on the bus).
-    std::string got;
-    pollfd pfd{fds[0], POLLIN, 0};
-    while (got.find('\n') == std::string::npos && ::poll(&pfd, 1, 20000) > 0) {
-      char c[256];
-      const ssize_t n = ::read(fds[0], c, sizeof c);
-      if (n <= 0) {
-        break;
-      }
-      got.append(c, static_cast<std::size_t>(n));
-    }
-    ::close(fds[0]);
+    const std::string got = adcs::test::ground::read_first_line(fds[0]);
     ASSERT_NE(got.find("adcs_node: ready board=adcs2 address=5"), std::string::npos) << got;
   }
 

@@ -22,6 +22,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/ground/test_bus.hpp"
+
 namespace {
 
 struct Out {
@@ -43,20 +45,6 @@ Out run(const std::string& args) {
   return r;
 }
 
-// Same bus-claim scheme as ground_cli_test (flock per port, first free one wins).
-int claim_port(int& lock_fd) {
-  for (int k = 0; k < 200; ++k) {
-    const int port = 29200 + 16 * k;
-    const std::string path = "/tmp/adcs-ground-test-" + std::to_string(port) + ".lock";
-    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-      lock_fd = fd;
-      return port;
-    }
-    if (fd >= 0) ::close(fd);
-  }
-  return -1;
-}
 
 std::vector<std::vector<std::string>> read_csv(const std::string& path, std::string& header) {
   std::ifstream f(path);
@@ -78,7 +66,7 @@ enum Col { kSeq, kUptime, kUnix, kMode, kModeName, kOmega, kRateValid, kTimeVali
 class LogE2e : public ::testing::Test {
  protected:
   void SetUp() override {
-    port_ = claim_port(lock_fd_);
+    port_ = adcs::test::ground::claim_port(lock_fd_);
     ASSERT_GT(port_, 0) << "no free test bus";
     const std::string tag = "/tmp/adcs-log-test-" + std::to_string(port_);
     key_ = tag + ".key";
@@ -101,15 +89,7 @@ class LogE2e : public ::testing::Test {
       ::_exit(127);
     }
     ::close(fds[1]);
-    std::string got;
-    pollfd pfd{fds[0], POLLIN, 0};
-    while (got.find('\n') == std::string::npos && ::poll(&pfd, 1, 20000) > 0) {
-      char c[256];
-      const ssize_t n = ::read(fds[0], c, sizeof c);
-      if (n <= 0) break;
-      got.append(c, static_cast<std::size_t>(n));
-    }
-    ::close(fds[0]);
+    const std::string got = adcs::test::ground::read_first_line(fds[0]);
     ASSERT_NE(got.find("adcs_node: ready board=adcs2"), std::string::npos) << got;
   }
 
