@@ -23,7 +23,7 @@ est::UkfInput<T> ukf_input(const Quat<T>& q, int k) {
   in.mag_B_nT = rotate(q, in.mag_N_nT) + Vec3<T>(T(5000), T(1000), T(-3000));
   in.omega_meas_B = Vec3<T>(T(0.02), T(0.02), T(0.02));
   in.torque_B = Vec3<T>(T(1e-8), T(-2e-8), T(0));
-  in.sun_new = in.mag_new = in.gyro_new = true;
+  in.sun_fresh = in.mag_fresh = in.gyro_fresh = true;
   return in;
 }
 

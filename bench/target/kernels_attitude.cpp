@@ -24,7 +24,7 @@ est::UkfInput<float> ukf_input(const Quatf& q) {
   in.mag_B_nT = rotate(q, in.mag_N_nT) + Vec3f(5000.0f, 1000.0f, -3000.0f);
   in.omega_meas_B = Vec3f(0.02f, 0.02f, 0.02f);
   in.torque_B = Vec3f(1e-8f, -2e-8f, 0.0f);
-  in.sun_new = in.mag_new = in.gyro_new = true;
+  in.sun_fresh = in.mag_fresh = in.gyro_fresh = true;
   return in;
 }
 

@@ -3,7 +3,7 @@
 // ... reject the measurement if it is not within a certain threshold ... replaced by the
 // sample mean, the median or the previous measurement").
 //
-// Per axis: the new sample is compared with the median of the last N accepted values
+// Per axis: the incoming sample is compared with the median of the last N accepted values
 // (insertion sort of at most kMaxWindow values). |x − median| > threshold replaces x by the
 // median. A genuine step (e.g. a change of magnetometer) would be rejected forever, so after
 // N/2 + 1 consecutive replacements on an axis the window is re-seeded with the new value.

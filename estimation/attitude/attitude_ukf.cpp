@@ -202,12 +202,12 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in, bool gyro_is_measureme
   const bool sun_ok = usable_dir(in.sun_B) && usable_dir(in.sun_N);
   const bool mag_ok = usable_dir(in.mag_B_nT) && usable_dir(in.mag_N_nT);
   const bool gyr_ok = finite(in.omega_meas_B);
-  if ((in.sun_new && !in.eclipse && !sun_ok) || (in.mag_new && !mag_ok) || (in.gyro_new && !gyr_ok)) {
+  if ((in.sun_fresh && !in.eclipse && !sun_ok) || (in.mag_fresh && !mag_ok) || (in.gyro_fresh && !gyr_ok)) {
     fault(kUkfFaultInputNonFinite);
   }
-  const bool use_sun = in.sun_new && !in.eclipse && sun_ok;
-  const bool use_mag = in.mag_new && mag_ok;
-  const bool use_gyr = in.gyro_new && gyr_ok && gyro_is_measurement;
+  const bool use_sun = in.sun_fresh && !in.eclipse && sun_ok;
+  const bool use_mag = in.mag_fresh && mag_ok;
+  const bool use_gyr = in.gyro_fresh && gyr_ok && gyro_is_measurement;
   if (!use_sun && !use_mag && !use_gyr) return;
   o.blocks = std::uint8_t((use_sun ? kBlockSun : 0) | (use_mag ? kBlockMag : 0) | (use_gyr ? kBlockGyro : 0));
 
@@ -314,7 +314,7 @@ Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
   const Vec3<T> w_prev = w_, bm_prev = bm_, bg_prev = bg_;
   const bool field_ok = usable_dir(in.mag_N_nT);
   const Vec3<T> field_N_T = field_ok ? Vec3<T>(in.mag_N_nT * T(1e-9)) : Vec3<T>(Vec3<T>::Zero());
-  const bool gyro_prop = cfg_.gyro_propagation && in.gyro_new && finite(in.omega_meas_B);
+  const bool gyro_prop = cfg_.gyro_propagation && in.gyro_fresh && finite(in.omega_meas_B);
   const Vec3<T> gyro_C = gyro_prop ? to_crf(cfg_, in.omega_meas_B) : Vec3<T>(Vec3<T>::Zero());
   (void)predict(torque, field_N_T, gyro_prop ? &gyro_C : nullptr, dt);
   update(in, !gyro_prop);

@@ -89,13 +89,13 @@ struct UkfInput {
   T dt_s = T(0);                                    //!< [s] since last step; ≤ 0: config dt_s
   math::Vec3<T> sun_B = math::Vec3<T>::Zero();      //!< [-] measured sun direction
   math::Vec3<T> sun_N = math::Vec3<T>::Zero();      //!< [-] modelled sun direction
-  bool sun_new = false;                             //!< a new sun sample since the last step
+  bool sun_fresh = false;                           //!< a sun sample taken since the last step
   bool eclipse = false;                             //!< model says eclipse: sun gated
   math::Vec3<T> mag_B_nT = math::Vec3<T>::Zero();   //!< [nT] measured field (bias included)
   math::Vec3<T> mag_N_nT = math::Vec3<T>::Zero();   //!< [nT] modelled field (IGRF)
-  bool mag_new = false;
+  bool mag_fresh = false;
   math::Vec3<T> omega_meas_B = math::Vec3<T>::Zero();  //!< [rad/s] gyro (bias included)
-  bool gyro_new = false;
+  bool gyro_fresh = false;
   math::Vec3<T> torque_B = math::Vec3<T>::Zero();   //!< [N m] control + permanent-magnet torque
 };
 

@@ -3,7 +3,7 @@
 namespace adcs::est {
 namespace {
 
-// IERS Bulletin C: dates on which TAI − UTC changed, and the new value.
+// IERS Bulletin C: dates on which TAI − UTC changed, and the value from then on.
 constexpr LeapSecondEntry kEntries[] = {
     {1972, 1, 10}, {1972, 7, 11}, {1973, 1, 12}, {1974, 1, 13}, {1975, 1, 14},
     {1976, 1, 15}, {1977, 1, 16}, {1978, 1, 17}, {1979, 1, 18}, {1980, 1, 19},

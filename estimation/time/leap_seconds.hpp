@@ -10,7 +10,7 @@
 // i.e. it assumes that Bulletin C 72 (July 2026) announced no leap second for the end of
 // December 2026. That bulletin was not available when this table was written (the last
 // one seen was C 70, July 2025: no step at the end of December 2025). Extend kValidUntil
-// after each new bulletin; past the validity date every conversion that needs the table
+// after each further bulletin; past the validity date every conversion that needs the table
 // returns Status::OutOfRange instead of guessing.
 #pragma once
 #include <cstddef>

@@ -71,7 +71,7 @@ Result<CalendarDate> utc_from_mission_time(const MissionTime& t, const LeapSecon
       c = calendar_from_uniform(t.s + kHalfDay - (dat - kEpochTaiMinusUtcS), t.us);
     } else if (i > 1 && t.s == start - 1 && dat - table.entries[i - 2].tai_minus_utc_s == 1) {
       // Inside the inserted second 23:59:60 of the day before entry i.
-      // With the new TAI−UTC this second would read 23:59:59 (the one before it, with the
+      // With the changed TAI−UTC this second would read 23:59:59 (the one before it, with the
       // old value, already did): label it 23:59:00 + 60 s.
       c = calendar_from_uniform(t.s + kHalfDay - (dat - kEpochTaiMinusUtcS) - 59, t.us);
       c.second += 60.0;

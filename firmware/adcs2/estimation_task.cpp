@@ -178,8 +178,8 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
     return;
   }
   measure_sun(now_us);
-  const bool mag_new = mag.b_valid && mag.b_t_us != last_mag_t_us_;
-  if (mag_new) last_mag_t_us_ = mag.b_t_us;
+  const bool mag_fresh = mag.b_valid && mag.b_t_us != last_mag_t_us_;
+  if (mag_fresh) last_mag_t_us_ = mag.b_t_us;
   const math::Vec3f b_B_nT(float(mag.b_B_nT[0]), float(mag.b_B_nT[1]), float(mag.b_B_nT[2]));
   const bool gyro_ok = gyro_n_ > 0;
   const math::Vec3f gyro = gyro_ok ? math::Vec3f(gyro_sum_ / float(gyro_n_)) : math::Vec3f(math::Vec3f::Zero());
@@ -190,7 +190,7 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
     // Table 6.1 step 0.1: SVD Wahba with the seed weights σ⁻² (§6.2.2), only when trusted.
     est::VectorObservation<float> o[2];
     o[0].b_B = sun_.value.s_B; o[0].r_N = sun_N_; o[0].weight = 1.0f / 0.0034f; o[0].valid = sun_ok;
-    o[1].b_B = b_B_nT; o[1].r_N = b_N_nT_; o[1].weight = 1.0f / 0.0027f; o[1].valid = mag_new;
+    o[1].b_B = b_B_nT; o[1].r_N = b_N_nT_; o[1].weight = 1.0f / 0.0027f; o[1].valid = mag_fresh;
     const est::WahbaSolution<float> w = est::wahba_svd(o, 2);
     const est::UkfBiasMemory<float> mem = ukf_.bias_memory();
     if (gyro_ok && ok(ukf_.init_from_wahba(w, gyro, now_us, mem.valid ? &mem : nullptr))) {
@@ -205,9 +205,9 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   in.t_us = now_us;
   in.dt_s = float(double(now_us - last_step_us_) * 1e-6);
   last_step_us_ = now_us;
-  in.sun_B = sun_.value.s_B; in.sun_N = sun_N_; in.sun_new = sun_.valid; in.eclipse = eclipse_;
-  in.mag_B_nT = b_B_nT; in.mag_N_nT = b_N_nT_; in.mag_new = mag_new;
-  in.omega_meas_B = gyro; in.gyro_new = gyro_ok;
+  in.sun_B = sun_.value.s_B; in.sun_N = sun_N_; in.sun_fresh = sun_.valid; in.eclipse = eclipse_;
+  in.mag_B_nT = b_B_nT; in.mag_N_nT = b_N_nT_; in.mag_fresh = mag_fresh;
+  in.omega_meas_B = gyro; in.gyro_fresh = gyro_ok;
   const Status s = ukf_.step(in);
   const auto& e = ukf_.output();
   out_.value.q_BN = e.value.q_BN;

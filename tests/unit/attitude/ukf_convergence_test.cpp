@@ -72,10 +72,10 @@ RunResult run(const ScenarioOptions& so, double t_end = 6000.0) {
     in.t_us = TimeUs(k) * 1000000u;
     in.dt_s = T(1);
     in.sun_B = m.sun_B_meas.cast<T>(); in.sun_N = m.sun_N.cast<T>();
-    in.sun_new = true; in.eclipse = m.eclipse;
+    in.sun_fresh = true; in.eclipse = m.eclipse;
     in.mag_B_nT = m.mag_B_meas_nT.cast<T>(); in.mag_N_nT = m.mag_N_nT.cast<T>();
-    in.mag_new = true;
-    in.omega_meas_B = m.gyro_meas.cast<T>(); in.gyro_new = true;
+    in.mag_fresh = true;
+    in.omega_meas_B = m.gyro_meas.cast<T>(); in.gyro_fresh = true;
     in.torque_B = m.torque_known_B.cast<T>();
     // The estimate refers to the measurement time; the truth sample of this step is m.
     if (f.step(in) != Status::Ok) ++rr.faults;

@@ -59,7 +59,7 @@ TEST(UkfNumerics, GyroOnlyUpdateIsTheScalarKalmanUpdate) {
   ASSERT_EQ(f.init(Quatd::identity(), Vec3d::Zero(), 0), Status::Ok);
   UkfInput<double> in;
   in.dt_s = 1.0;
-  in.gyro_new = true;
+  in.gyro_fresh = true;
   in.omega_meas_B = Vec3d(0.01, -0.02, 0.005);
   ASSERT_EQ(f.step(in), Status::Ok);
   // (With the seed's literal order the innovation variance would be 1e-3 + r: Q missing.)
@@ -96,7 +96,7 @@ TEST(UkfNumerics, NanAndMissingInputsAreGatedNeverPropagated) {
   ASSERT_EQ(f.init(Quatf::identity(), Vec3f(0.01f, 0, 0), 0), Status::Ok);
   UkfInput<float> in;
   in.dt_s = 1.0f;
-  in.sun_new = in.mag_new = in.gyro_new = true;
+  in.sun_fresh = in.mag_fresh = in.gyro_fresh = true;
   in.sun_B = Vec3f(NAN, 0, 1);
   in.sun_N = Vec3f(0, 0, 1);
   in.mag_B_nT = Vec3f(INFINITY, 1, 0);
@@ -123,7 +123,7 @@ TEST(UkfNumerics, NanAndMissingInputsAreGatedNeverPropagated) {
   EXPECT_TRUE(f.output().value.faults & est::kUkfFaultInputNonFinite);
   // Eclipse and "no new sample" gate silently (not a fault).
   UkfInput<float> in3;
-  in3.sun_new = true;
+  in3.sun_fresh = true;
   in3.eclipse = true;
   in3.sun_B = Vec3f(0, 0, 1);
   in3.sun_N = Vec3f(0, 0, 1);

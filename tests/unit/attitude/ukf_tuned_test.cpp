@@ -75,10 +75,10 @@ Result run(const ScenarioOptions& so, bool gyro_prop, double t_end = 6000.0) {
     in.t_us = TimeUs(k) * 1000000u;
     in.dt_s = T(1);
     in.sun_B = m.sun_B_meas.cast<T>(); in.sun_N = m.sun_N.cast<T>();
-    in.sun_new = true; in.eclipse = m.eclipse;
+    in.sun_fresh = true; in.eclipse = m.eclipse;
     in.mag_B_nT = m.mag_B_meas_nT.cast<T>(); in.mag_N_nT = m.mag_N_nT.cast<T>();
-    in.mag_new = true;
-    in.omega_meas_B = g.cast<T>(); in.gyro_new = true;
+    in.mag_fresh = true;
+    in.omega_meas_B = g.cast<T>(); in.gyro_fresh = true;
     if (f.step(in) != Status::Ok) ++r.faults;
     const auto& o = f.output().value;
     const Quatd qe = o.q_BN.template cast<double>();
