@@ -90,6 +90,8 @@ bool EstimationTask::models(TimeUs now_us) {
   const double gmst = est::gmst82_rad(utc);  // UT1 ≈ UTC (|DUT1| < 0.9 s: 0.004° of Earth rotation)
   const math::Mat3f dcm_EN = est::dcm_EN<float>(float(gmst));
   r_N_km_ = r_km.cast<float>();
+  v_N_km_s_ = v_km_s.cast<float>();
+  gmst_rad_ = float(gmst);
   const math::Vec3f r_N_m = (r_km * 1000.0).cast<float>();
   const Result<math::Vec3f> b_E = igrf_.field_ecef_nT(dcm_EN * r_N_m);
   if (!b_E.ok()) {

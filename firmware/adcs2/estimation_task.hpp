@@ -120,6 +120,12 @@ class EstimationTask {
   const Stamped<est::sun::SunVectorMeas>& sun_measurement() const { return sun_; }
   const math::Vec3f& model_sun_N() const { return sun_N_; }
   const math::Vec3f& model_field_N_nT() const { return b_N_nT_; }
+  /// Onboard orbit of the last step (SGP4, TEME) and GMST of the same instant, for the
+  /// pointing references (issue H); valid while the models ran without fault.
+  const math::Vec3f& model_r_N_km() const { return r_N_km_; }
+  const math::Vec3f& model_v_N_km_s() const { return v_N_km_s_; }
+  float model_gmst_rad() const { return gmst_rad_; }
+  bool models_valid() const { return configured_ && tm_.steps > 0 && tm_.model_faults == 0; }
 
  private:
   bool models(TimeUs now_us);
@@ -138,6 +144,8 @@ class EstimationTask {
   int gyro_n_ = 0;
   math::Vec3f sun_N_ = math::Vec3f::UnitX(), b_N_nT_ = math::Vec3f::Zero();
   math::Vec3f r_N_km_ = math::Vec3f::Zero();
+  math::Vec3f v_N_km_s_ = math::Vec3f::Zero();
+  float gmst_rad_ = 0.0f;
   math::Vec3f cell_n_B_[est::sun::kTiltedCells];
   hal::Adc* adc_ = nullptr;
   bool eclipse_ = false;
