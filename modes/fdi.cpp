@@ -106,6 +106,7 @@ void Supervisor::reset(const SupervisorConfig& c) {
   for (SensorMonitor& m : mag_) m = SensorMonitor(c.mag);
   for (CoilMonitor& m : coil_) m = CoilMonitor(c.coil);
   for (bool& b : inhibited_) b = false;
+  for (bool& b : forced_) b = false;
   active_mag_ = 0;
   mask_ = 0;
   select();
@@ -135,14 +136,19 @@ void Supervisor::select() {
     const int air_a = axis, air_b = axis + 3, iron = axis + 6;
     const int order[3] = {cfg_.magnetorquer_set == 2 ? iron : air_a, cfg_.magnetorquer_set == 2 ? air_a : air_b,
                           cfg_.magnetorquer_set == 2 ? air_b : iron};
+    std::uint16_t bits = 0;
     for (int d : order) {
-      if (!inhibited_[d] && coil_[d].fault() == CoilFault::None) {
-        mask = static_cast<std::uint16_t>(mask | (1U << d));
-        break;
-      }
+      const bool usable = !inhibited_[d] && coil_[d].fault() == CoilFault::None;
+      const bool in_set = (d >= 6) == (cfg_.magnetorquer_set == 2);  // Table H.2 magnetorquer_set
+      if (forced_[d] || (usable && in_set && ((cfg_.drivers_enabled >> d) & 1U) != 0)) bits = static_cast<std::uint16_t>(bits | (1U << d));
     }
+    for (int d : order) {
+      if (bits != 0) break;
+      if (!inhibited_[d] && coil_[d].fault() == CoilFault::None) bits = static_cast<std::uint16_t>(1U << d);
+    }
+    mask = static_cast<std::uint16_t>(mask | bits);
   }
-  if (mask != mask_) push(FdiEventKind::DriverSwitched, 0, 0);
+  if (mask != mask_) push(FdiEventKind::DriverSwitched, mask & 0xFF, mask >> 8);  // the fresh mask
   mask_ = mask;
 }
 
@@ -175,6 +181,7 @@ void Supervisor::coil_trial(int driver, const CoilTrial& t) {
 void Supervisor::ground_disable(int driver) {
   if (driver < 0 || driver >= kDrivers) return;
   inhibited_[driver] = true;
+  forced_[driver] = false;
   push(FdiEventKind::GroundOverride, driver, 0);
   select();
 }
@@ -182,9 +189,23 @@ void Supervisor::ground_disable(int driver) {
 void Supervisor::ground_enable(int driver) {
   if (driver < 0 || driver >= kDrivers) return;
   inhibited_[driver] = false;
+  forced_[driver] = true;
   coil_[driver].clear();
   push(FdiEventKind::GroundOverride, driver, 1);
   select();
+}
+
+void Supervisor::set_drivers_enabled(std::uint16_t mask) {
+  cfg_.drivers_enabled = static_cast<std::uint16_t>(mask & 0x01FFU);
+  select();
+}
+
+std::uint16_t Supervisor::failed_drivers() const {
+  std::uint16_t m = 0;
+  for (int d = 0; d < kDrivers; ++d) {
+    if (coil_[d].fault() != CoilFault::None) m = static_cast<std::uint16_t>(m | (1U << d));
+  }
+  return m;
 }
 
 std::uint8_t Supervisor::faults() const {

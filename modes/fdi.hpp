@@ -118,13 +118,17 @@ inline constexpr int kMagUnits = 2;
 enum class FdiEventKind : std::uint8_t { MagFault, GyroFault, CoilFault, MagSwitched, DriverSwitched, GroundOverride };
 struct FdiEvent {
   FdiEventKind kind = FdiEventKind::MagFault;
-  std::uint8_t unit = 0;    //!< magnetometer unit or driver index 0..8
-  std::uint8_t detail = 0;  //!< SensorFault / CoilFault value, or the new unit / driver
+  std::uint8_t unit = 0;    //!< magnetometer unit or driver index 0..8 (DriverSwitched: mask bits 0-7)
+  std::uint8_t detail = 0;  //!< SensorFault / CoilFault value, or the new unit (DriverSwitched: mask bit 8)
 };
 
 struct SupervisorConfig {
   Board board = Board::Adcs2;
   std::uint8_t magnetorquer_set = 1;  //!< Table H.2: 1 air core preferred, 2 iron core
+  /// Table H.2 driver*_enabled (bit d = driver d+1): the drivers used while healthy. 0: one
+  /// driver per axis in preference order. An axis left without a healthy enabled driver gets
+  /// the first healthy one in preference order (the automatic switch to the working set).
+  std::uint16_t drivers_enabled = 0;
   SensorHealthConfig mag{};
   SensorHealthConfig gyro{0, 0, 0, 0, 0, 0, 0, 0, 0};  //!< set by the firmware (ADCS2)
   CoilConfig coil{};
@@ -141,13 +145,20 @@ class Supervisor {
   void gyro_sample(bool read_ok, const std::int32_t w_mdps[3]);
   void coil_trial(int driver, const CoilTrial& t);
 
-  /// Table H.1 ADCS2_DIS_DRIVER / ADCS2_EN_DRIVER (driver 0..8): inhibit, or clear the fault
-  /// latch and the inhibit (override of the supervisor's decision).
+  /// Table H.1 ADCS2_DIS_DRIVER / ADCS2_EN_DRIVER (driver 0..8): inhibit (never used), or
+  /// clear the fault latch and the inhibit and force the driver into the working set (the
+  /// ground wins over the supervisor until the opposite command).
   void ground_disable(int driver);
   void ground_enable(int driver);
+  /// Replaces the preferred drivers (SupervisorConfig::drivers_enabled) keeping the latches.
+  void set_drivers_enabled(std::uint16_t mask);
+  std::uint16_t drivers_enabled() const { return cfg_.drivers_enabled; }
+  /// Drivers with a latched coil fault (bit d = driver d+1).
+  std::uint16_t failed_drivers() const;
 
   int active_mag() const { return active_mag_; }  //!< -1: none working
-  /// Drivers in use (bit d = driver d+1), one per axis: the Table H.2 driver*_enabled bits.
+  /// Drivers in use (bit d = driver d+1): the healthy preferred ones, substitutes for axes
+  /// without one, ground-forced ones; never a ground-disabled one.
   std::uint16_t driver_mask() const { return mask_; }
   std::uint8_t faults() const;  //!< FaultBits for ModeMachine::step
   SensorFault mag_fault(int unit) const { return mag_[unit].fault(); }
@@ -162,6 +173,7 @@ class Supervisor {
   SensorMonitor gyro_;
   CoilMonitor coil_[kDrivers];
   bool inhibited_[kDrivers]{};
+  bool forced_[kDrivers]{};
   int active_mag_ = 0;
   std::uint16_t mask_ = 0;
   EventQueue<FdiEvent, 16> events_{};

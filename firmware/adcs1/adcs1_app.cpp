@@ -40,6 +40,7 @@ void Adcs1App::control_slot(void* self, TimeUs now_us) {
   app->chain_.set_enabled(d.detumble && app->detumble_permit_);
   if (d.sample_mag) {
     app->chain_.set_unit_mask(d.mag_unit_mask);
+    app->chain_.set_driver_mask(d.coil_driver_mask);
     app->chain_.control(now_us, app->arb_.actuators_free());
     app->modes_.mag_samples(app->chain_.unit_sample(0), app->chain_.unit_sample(1), app->chain_.lsb_nT());
   } else {

@@ -68,6 +68,21 @@ class DetumbleChain {
   /// Units allowed into the vote (bit u = unit u; the mode core's FDI selection). A masked
   /// unit is still read (its driver keeps counting) but enters the vote as invalid.
   void set_unit_mask(std::uint8_t mask) { unit_mask_ = mask; }
+  /// H-bridge drivers that may be driven (bit d-1 = driver d; the mode core's
+  /// coil_driver_mask). An axis whose air-core drivers are all masked is carried by its
+  /// iron-core driver when that one is in the mask (and vice versa); a driver outside the
+  /// mask is never enabled.
+  void set_driver_mask(std::uint16_t mask) { driver_mask_ = static_cast<std::uint16_t>(mask & drivers::kAllDriversMask); }
+  std::uint16_t driver_mask() const { return driver_mask_; }
+  /// Pointing (issue H, firmware/adcs2/pointing_task.hpp): while set, control() drives this
+  /// coil dipole [A m²] (within m_max) instead of B-dot's, through the same scaling, PWM and
+  /// measurement window; B-dot keeps running (filter and detumble flag stay current).
+  void set_external_dipole(const control::bdot::Vec3T<typename N::Dipole>& m_B) {
+    ext_m_B_ = m_B;
+    ext_ = true;
+  }
+  void clear_external_dipole() { ext_ = false; }
+  bool external_dipole() const { return ext_; }
   /// The unit's sample of the last control() (before masking), for the FDI.
   const drivers::MagCounts& unit_sample(int unit) const { return unit_[unit]; }
   std::int32_t lsb_nT() const { return mag_[0].config().lsb_nT; }
@@ -108,7 +123,7 @@ class DetumbleChain {
     }
     s.valid = v.valid;
     out_ = bdot_.step(s, v.valid ? v.t_us : now_us);
-    const control::bdot::CoilCommand cmd = control::bdot::scale<S>(out_.m_B.value, kScaling);
+    const control::bdot::CoilCommand cmd = scale_masked(ext_ ? ext_m_B_ : out_.m_B.value);
     drivers::CoilDrive d = drivers::to_drive(cmd);
     if (!tm_.enabled) {
       d.driver_enable_mask = 0;  // keep the period and window, drive nothing
@@ -144,6 +159,32 @@ class DetumbleChain {
     }
   }
 
+  /// scale<S>() with the driver mask: per axis the air-core drivers of the mask, else its
+  /// iron-core driver (Eq. 7.12 with that coil's parameters). The timing is the air-core one
+  /// while any axis uses an air-core coil, else the iron-core one.
+  control::bdot::CoilCommand scale_masked(const control::bdot::Vec3T<typename N::Dipole>& m_B) const {
+    constexpr std::uint16_t kAirMask = 0x03F, kIronMask = 0x1C0;
+    control::bdot::ScalingConfig<S> c = kScaling;
+    c.set = control::bdot::CoilSet::kAirCore;
+    c.driver_enable_mask = static_cast<std::uint16_t>(driver_mask_ & kAirMask);
+    control::bdot::CoilCommand cmd = control::bdot::scale<S>(m_B, c);
+    if ((driver_mask_ & kIronMask) == 0 || cmd.dead_axes == 0) return cmd;
+    c.set = control::bdot::CoilSet::kIronCore;
+    c.driver_enable_mask = static_cast<std::uint16_t>(driver_mask_ & kIronMask);
+    const control::bdot::CoilCommand iron = control::bdot::scale<S>(m_B, c);
+    if (cmd.dead_axes == 0x7) return iron;  // no air-core coil at all: the iron-core set
+    for (int i = 0; i < drivers::kCoilAxes; ++i) {
+      const auto bit = static_cast<std::uint8_t>(1U << i);
+      if ((cmd.dead_axes & bit) == 0 || (iron.dead_axes & bit) != 0) continue;
+      cmd.duty_per_10k[i] = iron.duty_per_10k[i];
+      cmd.voltage_mV[i] = iron.voltage_mV[i];
+      cmd.dead_axes = static_cast<std::uint8_t>(cmd.dead_axes & ~bit);
+      cmd.saturated_axes = static_cast<std::uint8_t>(cmd.saturated_axes | (iron.saturated_axes & bit));
+      cmd.driver_enable_mask = static_cast<std::uint16_t>(cmd.driver_enable_mask | (1U << (i + 6)));
+    }
+    return cmd;
+  }
+
   static std::int32_t to_uAm2(typename N::Dipole m) {
     if constexpr (std::is_same_v<S, float>) {
       const float u = m * 1.0e6f;
@@ -156,12 +197,12 @@ class DetumbleChain {
   void record(const drivers::MagCounts& v, bool allowed) {
     for (int i = 0; i < 3; ++i) {
       tm_.b_B_nT[i] = drivers::counts_to_nT(v.b_B[i], mag_[0].config().lsb_nT);
-      tm_.m_B_uAm2[i] = to_uAm2(out_.m_B.value[i]);
+      tm_.m_B_uAm2[i] = to_uAm2(ext_ ? ext_m_B_[i] : out_.m_B.value[i]);
     }
     tm_.b_t_us = v.t_us;
     tm_.b_valid = v.valid;
     tm_.vote = voter_.last_vote();
-    tm_.m_valid = out_.m_B.valid;
+    tm_.m_valid = ext_ || out_.m_B.valid;
     tm_.verdict = out_.verdict;
     tm_.detumbled = out_.detumbled.value;
     tm_.detumbled_valid = out_.detumbled.valid;
@@ -173,7 +214,10 @@ class DetumbleChain {
   drivers::MagVoter voter_{};
   drivers::MagCounts unit_[kMagUnits]{};
   std::uint8_t unit_mask_ = 0x3;
+  std::uint16_t driver_mask_ = control::bdot::kDefaultDriverMask;
   bool idle_ = false;
+  bool ext_ = false;                                      //!< pointing drives the coils
+  control::bdot::Vec3T<typename N::Dipole> ext_m_B_{};    //!< [A m²] pointing dipole
   drivers::HbridgeDriver hb_;
   control::bdot::Bdot<S> bdot_{};
   control::bdot::BdotOutput<S> out_{};

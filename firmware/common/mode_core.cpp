@@ -44,6 +44,7 @@ modes::SupervisorConfig ModeCore::supervisor_config() const {
   modes::SupervisorConfig c{};
   c.board = board_;
   c.magnetorquer_set = cfg_.magnetorquer_set;
+  c.drivers_enabled = cfg_.drivers_enabled;
   c.mag.noise_d2_limit = kMagNoiseD2Limit_nT2;
   return c;
 }
@@ -72,7 +73,7 @@ Status ModeCore::init(TimeUs now_us) {
     boot.detumble_started = 1;
   }
   machine_.configure(mc);  // in place: no 400-byte temporary on the M0's 2 KB stack
-  sup_.reset(supervisor_config());
+  reset_supervisor();
   machine_.power_on(ms(now_us), reset_cause_, boot);
   last_mode_ = modes::Mode::Off;
   drain(ms(now_us));
@@ -98,6 +99,7 @@ ModeDecision ModeCore::decide() const {
     }
     d.mag_unit_mask = m < 0 ? 0 : mask;
   }
+  d.coil_driver_mask = sup_.driver_mask();
   return d;
 }
 
@@ -133,10 +135,31 @@ void ModeCore::step(TimeUs now_us, bool detumble_done, modes::RateInput rate) {
   in.detumble_done = detumble_done;
   in.diag = machine_.mode() == modes::Mode::Diagnostics ? diagnostics_verdict() : modes::DiagResult::Pending;
   in.faults = start_ == StartMode::Boot ? sup_.faults() : 0;
+  if (sup_.drivers_enabled() != cfg_.drivers_enabled) sup_.set_drivers_enabled(cfg_.drivers_enabled);
   machine_.step(in);
   maybe_retry(t);
   drain(t);
   write_persist();
+}
+
+void ModeCore::reset_supervisor() {
+  sup_.reset(supervisor_config());
+  for (int d = 0; d < modes::kDrivers; ++d) {
+    if (((override_on_ >> d) & 1U) != 0) sup_.ground_enable(d);
+    if (((override_off_ >> d) & 1U) != 0) sup_.ground_disable(d);
+  }
+  modes::FdiEvent e{};
+  while (sup_.events().pop(e)) {
+  }  // re-applied overrides were logged when commanded
+}
+
+void ModeCore::driver_override(std::uint8_t driver, bool enabled) {
+  if (driver < 1 || driver > modes::kDrivers) return;
+  const auto bit = static_cast<std::uint16_t>(1U << (driver - 1U));
+  override_on_ = static_cast<std::uint16_t>(enabled ? (override_on_ | bit) : (override_on_ & ~bit));
+  override_off_ = static_cast<std::uint16_t>(enabled ? (override_off_ & ~bit) : (override_off_ | bit));
+  if (enabled) sup_.ground_enable(driver - 1);
+  else sup_.ground_disable(driver - 1);
 }
 
 void ModeCore::maybe_retry(std::uint64_t t_ms) {
@@ -164,7 +187,7 @@ void ModeCore::drain(std::uint64_t t_ms) {
       l.fault = e;
       log_.push(l);
     }
-    sup_.reset(supervisor_config());
+    reset_supervisor();
     diag_periods_ = 0;
     fed_since_entry_ = false;
   }
@@ -226,6 +249,16 @@ modes::CommandResult ModeCore::request_diagnostics(TimeUs now_us) {
   const modes::CommandResult r = machine_.request_diagnostics(ms(now_us));
   drain(ms(now_us));
   return r;
+}
+
+Status ModeCore::apply_config(const modes::ConfigParams& c) {
+  if (!ok(modes::validate(c))) return Status::InvalidArgument;
+  modes::ModeConfig mc = modes::to_mode_config(c, machine_.config());
+  if (start_ == StartMode::Detumble) mc.diagnostics_enabled = false;  // as init() does
+  if (!ok(modes::validate(mc))) return Status::InvalidArgument;
+  cfg_ = c;  // drivers_enabled reaches the supervisor at the next step()
+  machine_.configure(mc);
+  return Status::Ok;
 }
 
 modes::CommandResult ModeCore::request_clear_prohibition(TimeUs now_us) {

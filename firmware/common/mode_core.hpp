@@ -58,6 +58,10 @@ struct ModeDecision {
   bool actuators_allowed = false;  //!< coils may be driven at all
   modes::Controller controller = modes::Controller::None;
   std::uint8_t mag_unit_mask = 0x3;  //!< bit u: unit u may enter the vote (FDI selection)
+  /// Bit d-1: H-bridge driver d (1..9) may be driven. Table H.2 drivers_enabled minus the
+  /// drivers with a latched FDI coil fault, a substitute on an axis left without one (other
+  /// half, then the other set), ground overrides (driver_override) winning over both.
+  std::uint16_t coil_driver_mask = 0x007;
 };
 
 /// One logged machine or FDI event with the board time.
@@ -123,6 +127,16 @@ class ModeCore {
   modes::CommandResult request(TimeUs now_us, modes::Mode target);
   modes::CommandResult request_diagnostics(TimeUs now_us);
   modes::CommandResult request_clear_prohibition(TimeUs now_us);
+  /// A validated configuration a telecommand has just written to the store (Table H.2):
+  /// thresholds, start timer, pointing reference and slots, drivers_enabled take effect at
+  /// once; magnetorquer_set at the next DIAGNOSTICS or boot (the supervisor is rebuilt there).
+  /// The bench start keeps DIAGNOSTICS off. InvalidArgument (nothing changed) if invalid.
+  [[nodiscard]] Status apply_config(const modes::ConfigParams& c);
+  /// ADCS2_EN_DRIVER / ADCS2_DIS_DRIVER (Table H.1), driver 1..9 (others ignored): enabled
+  /// clears the driver's fault latch and forces it into coil_driver_mask; disabled keeps it off.
+  /// Holds until the opposite command (also across a DIAGNOSTICS re-run; not across a reset:
+  /// the persisted drivers_enabled carries the choice over).
+  void driver_override(std::uint8_t driver, bool enabled);
 
   // --- queries / telemetry ---
   modes::Mode mode() const { return machine_.mode(); }
@@ -145,6 +159,7 @@ class ModeCore {
   void drain(std::uint64_t t_ms);
   void write_persist();
   void maybe_retry(std::uint64_t t_ms);
+  void reset_supervisor();
 
   modes::Board board_;
   StartMode start_;
@@ -159,6 +174,8 @@ class ModeCore {
   bool fed_since_entry_ = false;
   std::uint8_t retries_ = 0;
   std::uint64_t last_retry_ms_ = 0;
+  std::uint16_t override_on_ = 0;   //!< bit d-1: ADCS2_EN_DRIVER d in force
+  std::uint16_t override_off_ = 0;  //!< bit d-1: ADCS2_DIS_DRIVER d in force
   Status init_status_ = Status::Ok;
   ModeCounters counters_{};
   Log log_{};

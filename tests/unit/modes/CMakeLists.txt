@@ -6,3 +6,6 @@ adcs_unit_test(modes_test
     tc_auth_test.cpp
     fdi_test.cpp
   LIBS adcs_modes)
+# The coil working set on the outputs (supervisor, mode core, ADCS1 application on fakes).
+adcs_unit_test(coil_mask_test SOURCES coil_mask_test.cpp LIBS adcs_fw_adcs1)
+target_include_directories(coil_mask_test PRIVATE ${PROJECT_SOURCE_DIR})
