@@ -81,10 +81,13 @@ SensorFault SensorMonitor::update(bool read_ok, const std::int32_t v[3]) {
 
 CoilFault CoilMonitor::trial(const CoilTrial& t) {
   if (fault_ != CoilFault::None) return fault_;
-  const std::int64_t e2 = norm2(t.expected_dB);
+  const std::int64_t e2 = norm2(t.expected_dB) + norm2(t.expected2_dB);
   if (e2 == 0) return fault_;  // nothing commanded: no information
   std::int64_t dot = 0;
-  for (int i = 0; i < 3; ++i) dot += static_cast<std::int64_t>(t.measured_dB[i]) * t.expected_dB[i];
+  for (int i = 0; i < 3; ++i) {
+    dot += static_cast<std::int64_t>(t.measured_dB[i]) * t.expected_dB[i] +
+           static_cast<std::int64_t>(t.measured2_dB[i]) * t.expected2_dB[i];
+  }
   const bool weak = dot * 100 < e2 * cfg_.ratio_min_pct;
   if (!weak) {
     fails_ = 0;

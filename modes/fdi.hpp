@@ -93,6 +93,10 @@ struct CoilTrial {
   std::int32_t measured_dB[3];  //!< [nT] after minus before
   bool current_valid = false;
   std::int32_t current_mA = 0;  //!< [mA] driver current during the step
+  /// Second magnetometer unit of the same trial (all zero: not used); its dot product and
+  /// expected norm are added to the first unit's (more signal against the sensor noise).
+  std::int32_t expected2_dB[3] = {0, 0, 0};  //!< [nT]
+  std::int32_t measured2_dB[3] = {0, 0, 0};  //!< [nT]
 };
 
 class CoilMonitor {

@@ -53,8 +53,12 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
   }
   if (d.sample_mag) {
     app->chain_.set_unit_mask(d.mag_unit_mask);
+    app->chain_.set_driver_mask(d.coil_driver_mask);
+    app->chain_.set_probe(d.coil_probe);
     app->chain_.control(now_us, held_before);
     app->modes_.mag_samples(app->chain_.unit_sample(0), app->chain_.unit_sample(1), app->chain_.lsb_nT());
+    drivers::CoilProbe probe{};
+    if (app->chain_.take_probe(probe)) app->modes_.coil_probe(probe, app->chain_.lsb_nT());
   } else {
     app->chain_.idle();
   }

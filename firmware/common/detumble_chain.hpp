@@ -16,6 +16,7 @@
 
 #include "control/bdot/bdot.hpp"
 #include "control/bdot/scaling.hpp"
+#include "drivers/hbridge/coil_signature.hpp"
 #include "drivers/hbridge/hbridge.hpp"
 #include "drivers/magnetometer/hmc6343.hpp"
 #include "drivers/magnetometer/mag_units.hpp"
@@ -83,6 +84,18 @@ class DetumbleChain {
   }
   void clear_external_dipole() { ext_ = false; }
   bool external_dipole() const { return ext_; }
+  /// Coil probes (drivers/hbridge/coil_signature.hpp) while on: every kProbeEvery periods one
+  /// driver of the mask, in turn, is driven alone at the probe voltage and both magnetometers
+  /// are sampled once in the on-time; take_probe() then returns the result after the
+  /// following control(). Only periods in which the chain drives (enabled, allowed).
+  void set_probe(bool on) { probe_on_ = on; }
+  /// The latest completed probe (once), false if none.
+  bool take_probe(drivers::CoilProbe& out) {
+    if (!probe_ready_) return false;
+    out = probe_;
+    probe_ready_ = false;
+    return true;
+  }
   /// The unit's sample of the last control() (before masking), for the FDI.
   const drivers::MagCounts& unit_sample(int unit) const { return unit_[unit]; }
   std::int32_t lsb_nT() const { return mag_[0].config().lsb_nT; }
@@ -98,8 +111,18 @@ class DetumbleChain {
     tm_.actuators_allowed = false;
   }
 
-  /// Main-loop pass: actuation edges and the magnetometer request in the window.
+  static constexpr std::uint8_t kProbeEvery = 10;     //!< [periods] one probe per second
+  static constexpr TimeUs kProbeFirstUs = 20000;      //!< [us] earliest sample after t_a (coil settled)
+  static constexpr TimeUs kProbeFetchUs = 2000;       //!< [us] request -> read (datasheet: 1 ms)
+  static constexpr TimeUs kProbeSpanUs = 100000;      //!< [us] window to window (one period)
+  static constexpr std::int16_t kProbeAir_mV = 1250;  //!< [mV] the coil voltage limit (§3.4.3)
+  static constexpr std::int16_t kProbeIron_mV = 300;  //!< [mV] keeps |B| inside the ±2 G range
+
+  /// Main-loop pass: probe sample, actuation edges, the magnetometer request in the window.
+  /// The probe sample is requested at the first pass >= kProbeFirstUs into the on-time and read
+  /// at the first pass >= kProbeFetchUs later (before the window request, which would replace it).
   void service(TimeUs now_us, bool allowed) {
+    if (pr_.active) probe_service(now_us);
     if (hb_.service(now_us, allowed)) {
       for (auto& m : mag_) {
         (void)m.request(now_us);  // failures are counted by the driver; fetch sees no request
@@ -112,6 +135,7 @@ class DetumbleChain {
     idle_ = false;
     unit_[0] = mag_[0].fetch(now_us);
     unit_[1] = mag_[1].fetch(now_us);
+    finish_probe();
     drivers::MagCounts a = unit_[0];
     drivers::MagCounts b = unit_[1];
     a.valid = a.valid && (unit_mask_ & 1U) != 0;
@@ -125,6 +149,7 @@ class DetumbleChain {
     out_ = bdot_.step(s, v.valid ? v.t_us : now_us);
     const control::bdot::CoilCommand cmd = scale_masked(ext_ ? ext_m_B_ : out_.m_B.value);
     drivers::CoilDrive d = drivers::to_drive(cmd);
+    if (probe_on_ && allowed && tm_.enabled && ++probe_wait_ >= kProbeEvery) start_probe(d, cmd, now_us);
     if (!tm_.enabled) {
       d.driver_enable_mask = 0;  // keep the period and window, drive nothing
     }
@@ -159,9 +184,71 @@ class DetumbleChain {
     }
   }
 
+  /// Probe period: driver `driver` alone at ±probe voltage (sign of the commanded voltage of
+  /// its axis, so the probe still opposes Ḃ), the other axes at 0 V.
+  void start_probe(drivers::CoilDrive& d, const control::bdot::CoilCommand& cmd, TimeUs now_us) {
+    probe_wait_ = 0;
+    int drv = -1;
+    for (int n = 0; n < drivers::kCoilDrivers && drv < 0; ++n) {
+      const int c = (probe_next_ + n) % drivers::kCoilDrivers;
+      if (((driver_mask_ >> c) & 1U) != 0) drv = c;
+    }
+    if (drv < 0) return;
+    probe_next_ = static_cast<std::uint8_t>((drv + 1) % drivers::kCoilDrivers);
+    const int axis = drv % drivers::kCoilAxes;
+    const std::int16_t mag = drv >= 6 ? kProbeIron_mV : kProbeAir_mV;
+    const std::int16_t mv = cmd.voltage_mV[axis] < 0 ? static_cast<std::int16_t>(-mag) : mag;
+    for (int i = 0; i < drivers::kCoilAxes; ++i) d.duty_per_10k[i] = 5000;
+    d.duty_per_10k[axis] = static_cast<std::uint16_t>(5000 + mv);  // 1000 per V (scaling.hpp)
+    d.driver_enable_mask = static_cast<std::uint16_t>(1U << drv);
+    pr_ = ProbeRun{};
+    pr_.active = true;
+    pr_.t_a_us = now_us;
+    probe_.driver = static_cast<std::uint8_t>(drv + 1);
+    probe_.voltage_mV = mv;
+  }
+
+  void probe_service(TimeUs now_us) {
+    if (!pr_.requested) {
+      if (pr_.done || !hb_.driving() || now_us < pr_.t_a_us + kProbeFirstUs) return;
+      for (auto& m : mag_) (void)m.request(now_us);
+      pr_.requested = true;
+      pr_.t_req_us = now_us;
+      return;
+    }
+    if (now_us < pr_.t_req_us + kProbeFetchUs) return;
+    for (int u = 0; u < kMagUnits; ++u) pr_.on[u] = mag_[u].fetch(now_us);
+    pr_.requested = false;
+    pr_.done = true;
+  }
+
+  /// After the probe period's window sample: mean on-time sample minus the background
+  /// interpolated between the quiet-window samples before and after.
+  void finish_probe() {
+    if (pr_.active && pr_.done) {
+      for (int u = 0; u < kMagUnits; ++u) {
+        const drivers::MagCounts& b0 = before_[u];
+        const drivers::MagCounts& b1 = unit_[u];
+        const drivers::MagCounts& on = pr_.on[u];
+        probe_.unit_valid[u] = on.valid && b0.valid && b1.valid && b0.t_us < on.t_us && on.t_us < b1.t_us &&
+                               b1.t_us - b0.t_us <= 2 * kProbeSpanUs;
+        for (int i = 0; i < 3 && probe_.unit_valid[u]; ++i) {
+          const auto span = static_cast<std::int64_t>(b1.t_us - b0.t_us);
+          const std::int64_t bg = b0.b_B[i] + (static_cast<std::int64_t>(b1.b_B[i] - b0.b_B[i]) *
+                                               static_cast<std::int64_t>(on.t_us - b0.t_us)) / span;
+          probe_.dB_counts[u][i] = static_cast<std::int32_t>(on.b_B[i] - bg);
+        }
+      }
+      probe_ready_ = probe_.unit_valid[0] || probe_.unit_valid[1];
+    }
+    pr_.active = false;
+    before_[0] = unit_[0];
+    before_[1] = unit_[1];
+  }
+
   /// scale<S>() with the driver mask: per axis the air-core drivers of the mask, else its
-  /// iron-core driver (Eq. 7.12 with that coil's parameters). The timing is the air-core one
-  /// while any axis uses an air-core coil, else the iron-core one.
+  /// iron-core driver (Eq. 7.12 with that coil's parameters). The timing is the iron-core one
+  /// as soon as an iron-core coil is driven (its slow discharge), else the air-core one.
   control::bdot::CoilCommand scale_masked(const control::bdot::Vec3T<typename N::Dipole>& m_B) const {
     constexpr std::uint16_t kAirMask = 0x03F, kIronMask = 0x1C0;
     control::bdot::ScalingConfig<S> c = kScaling;
@@ -173,6 +260,12 @@ class DetumbleChain {
     c.driver_enable_mask = static_cast<std::uint16_t>(driver_mask_ & kIronMask);
     const control::bdot::CoilCommand iron = control::bdot::scale<S>(m_B, c);
     if (cmd.dead_axes == 0x7) return iron;  // no air-core coil at all: the iron-core set
+    // Mixed: the iron-core timing for all (τ_iron = L/R ≈ 5.6 ms, Table 3.10 coil: its
+    // current must have decayed before the measurement window), air-core axes at 27 %.
+    cmd.on_per_10k = iron.on_per_10k;
+    cmd.on_time_us = iron.on_time_us;
+    cmd.measure_start_us = iron.measure_start_us;
+    cmd.measure_window_us = iron.measure_window_us;
     for (int i = 0; i < drivers::kCoilAxes; ++i) {
       const auto bit = static_cast<std::uint8_t>(1U << i);
       if ((cmd.dead_axes & bit) == 0 || (iron.dead_axes & bit) != 0) continue;
@@ -215,6 +308,21 @@ class DetumbleChain {
   drivers::MagCounts unit_[kMagUnits]{};
   std::uint8_t unit_mask_ = 0x3;
   std::uint16_t driver_mask_ = control::bdot::kDefaultDriverMask;
+  struct ProbeRun {
+    bool active = false;
+    bool requested = false;
+    bool done = false;                  //!< on-time sample read
+    TimeUs t_a_us = 0;                  //!< [us] probe period start
+    TimeUs t_req_us = 0;                //!< [us] pending request
+    drivers::MagCounts on[kMagUnits]{};  //!< on-time samples
+  };
+  bool probe_on_ = false;
+  bool probe_ready_ = false;
+  std::uint8_t probe_wait_ = 0;
+  std::uint8_t probe_next_ = 0;
+  ProbeRun pr_{};
+  drivers::CoilProbe probe_{};
+  drivers::MagCounts before_[kMagUnits]{};
   bool idle_ = false;
   bool ext_ = false;                                      //!< pointing drives the coils
   control::bdot::Vec3T<typename N::Dipole> ext_m_B_{};    //!< [A m²] pointing dipole

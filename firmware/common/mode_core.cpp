@@ -100,6 +100,7 @@ ModeDecision ModeCore::decide() const {
     d.mag_unit_mask = m < 0 ? 0 : mask;
   }
   d.coil_driver_mask = sup_.driver_mask();
+  d.coil_probe = start_ == StartMode::Boot && d.detumble && machine_.mode() == modes::Mode::Detumble;
   return d;
 }
 
@@ -115,6 +116,22 @@ void ModeCore::mag_samples(const drivers::MagCounts& a, const drivers::MagCounts
     sup_.mag_sample(i, u[i]->valid, nT);
   }
   if (machine_.mode() == modes::Mode::Diagnostics) ++diag_periods_;
+}
+
+void ModeCore::coil_probe(const drivers::CoilProbe& p, std::int32_t lsb_nT) {
+  if (p.driver < 1 || p.driver > modes::kDrivers) return;
+  modes::CoilTrial t{};
+  std::int32_t* exp[modes::kMagUnits] = {t.expected_dB, t.expected2_dB};
+  std::int32_t* meas[modes::kMagUnits] = {t.measured_dB, t.measured2_dB};
+  int n = 0;
+  const int board = board_ == modes::Board::Adcs1 ? 1 : 2;
+  for (int u = 0; u < modes::kMagUnits; ++u) {
+    if (!p.unit_valid[u] || sup_.mag_fault(u) != modes::SensorFault::None) continue;
+    drivers::expected_coil_field_nT(board, u, p.driver, p.voltage_mV, exp[n]);
+    for (int i = 0; i < 3; ++i) meas[n][i] = p.dB_counts[u][i] * lsb_nT;
+    ++n;
+  }
+  if (n > 0) sup_.coil_trial(p.driver - 1, t);
 }
 
 modes::DiagResult ModeCore::diagnostics_verdict() {

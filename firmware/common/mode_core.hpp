@@ -29,6 +29,7 @@
 
 #include "common/core/stamped.hpp"
 #include "common/core/status.hpp"
+#include "drivers/hbridge/coil_signature.hpp"
 #include "drivers/magnetometer/hmc6343.hpp"
 #include "hal/nvm.hpp"
 #include "hal/watchdog.hpp"
@@ -62,6 +63,8 @@ struct ModeDecision {
   /// drivers with a latched FDI coil fault, a substitute on an axis left without one (other
   /// half, then the other set), ground overrides (driver_override) winning over both.
   std::uint16_t coil_driver_mask = 0x007;
+  /// Coil FDI probes run (DetumbleChain::set_probe): flight start (Boot) in DETUMBLE.
+  bool coil_probe = false;
 };
 
 /// One logged machine or FDI event with the board time.
@@ -118,6 +121,9 @@ class ModeCore {
   ModeDecision decide() const;
   /// The magnetometer samples of this period (only in periods with decide().sample_mag).
   void mag_samples(const drivers::MagCounts& a, const drivers::MagCounts& b, std::int32_t lsb_nT);
+  /// A completed coil probe of the detumble chain (drivers/hbridge/coil_signature.hpp): one
+  /// FDI trial of that driver against the calibrated signature, with the healthy units.
+  void coil_probe(const drivers::CoilProbe& p, std::int32_t lsb_nT);
   /// End of the control period: diagnostics verdict, FDI faults, machine step, persistence, log.
   void step(TimeUs now_us, bool detumble_done, modes::RateInput rate);
   /// 1 Hz: background scrubbing of the parameter store (one record per call).

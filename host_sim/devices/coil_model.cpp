@@ -15,7 +15,8 @@ void CoilState::configure(const CoilParams& p, double t_C) {
 }
 
 void CoilState::set_temperature_C(double t_C) {
-  r_ = coil_resistance(p_, t_C);
+  t_C_ = t_C;
+  r_ = shorted_ ? kShortOhm + p_.r_ext_ohm : coil_resistance(p_, t_C);
   tau_ = r_ > 0.0 ? p_.inductance_H / r_ : 0.0;
 }
 
@@ -25,6 +26,11 @@ void CoilState::set_open(bool open) {
     v_ = 0.0;
     i_ = 0.0;
   }
+}
+
+void CoilState::set_shorted(bool shorted) {
+  shorted_ = shorted;
+  set_temperature_C(t_C_);
 }
 
 double CoilState::current_after(double dt) const {

@@ -32,6 +32,13 @@ class CoilState {
   void set_temperature_C(double t_C);
   void set_voltage(double v) { v_ = open_ ? 0.0 : v; }
   void set_open(bool open);  //!< open-circuit fault: no current
+  /// Short circuit across the winding at the coil terminals: the driver current bypasses the
+  /// turns (no field, no dipole) through kShortOhm (+ the series resistor).
+  void set_shorted(bool shorted);
+  bool shorted() const { return shorted_; }
+  /// [A] current through the turns (0 when shorted): what makes the field.
+  double winding_current() const { return shorted_ ? 0.0 : i_; }
+  static constexpr double kShortOhm = 2.0;  //!< [Ω] leads and bridge on-resistance (project value)
   double voltage() const { return v_; }
   double current() const { return i_; }
   double resistance() const { return r_; }
@@ -48,6 +55,8 @@ class CoilState {
   double v_ = 0.0;
   double i_ = 0.0;
   bool open_ = false;
+  bool shorted_ = false;
+  double t_C_ = 20.0;
 };
 
 }  // namespace adcs::sim

@@ -124,7 +124,9 @@ void SimActuators::integrate(double dt) {
   if (dt <= 0.0) return;
   const BoardOut& b = out_[static_cast<std::size_t>(controlling_board() - 1)];
   for (int k = 0; k < kNumCoils; ++k) {
+    const double before = int_i_[k];
     coil_[k].advance(dt, int_i_[k], int_i2_[k]);
+    if (!coil_[k].shorted()) int_iw_[k] += int_i_[k] - before;
     if (b.enable[k]) int_on_[k] += dt;
   }
 }
@@ -158,7 +160,7 @@ ActuatorOutput SimActuators::evaluate(double period_s) {
     o.coil_power_W[k] = int_i2_[k] * coil_[k].resistance() / span;
     o.on_fraction[k] = int_on_[k] / span;
     o.driver_power_W[k] = cfg_.driver_power_W * o.on_fraction[k];
-    o.dipole_B += cfg_.coils[k].axis_B * (cfg_.coils[k].dipole_per_amp * o.current_avg_A[k]);
+    o.dipole_B += cfg_.coils[k].axis_B * (cfg_.coils[k].dipole_per_amp * int_iw_[k] / span);
     o.coil_power_total_W += o.coil_power_W[k];
     o.driver_power_total_W += o.driver_power_W[k];
   }
@@ -167,6 +169,7 @@ ActuatorOutput SimActuators::evaluate(double period_s) {
   int_i_.fill(0.0);
   int_i2_.fill(0.0);
   int_on_.fill(0.0);
+  int_iw_.fill(0.0);
   t_window_ = t_state_;
   return o;
 }
@@ -189,7 +192,7 @@ Vec3d SimActuators::coil_field_at_magnetometer_B(double t_s, int point) {
   const auto& k = points_.at(static_cast<std::size_t>(point));
   Vec3d b = Vec3d::Zero();
   for (int c = 0; c < kNumCoils; ++c) {
-    const double i = coil_[c].current();
+    const double i = coil_[c].winding_current();
     if (i != 0.0) b += k[c] * i;
   }
   return b;
@@ -198,7 +201,7 @@ Vec3d SimActuators::coil_field_at_magnetometer_B(double t_s, int point) {
 Vec3d SimActuators::coil_field_at_point_B(double t_s, const Vec3d& position_B) {
   advance_to(t_s);
   Vec3d b = Vec3d::Zero();
-  for (int c = 0; c < kNumCoils; ++c) b += coil_field_per_amp(c, position_B) * coil_[c].current();
+  for (int c = 0; c < kNumCoils; ++c) b += coil_field_per_amp(c, position_B) * coil_[c].winding_current();
   return b;
 }
 
@@ -215,6 +218,10 @@ void SimActuators::set_coil_temperature_C(int coil, double t_C) {
 void SimActuators::set_all_coil_temperatures_C(double t_C) {
   for (auto& c : coil_) c.set_temperature_C(t_C);
   temp_C_.fill(t_C);
+}
+
+void SimActuators::set_coil_shorted(int coil, bool shorted) {
+  coil_.at(static_cast<std::size_t>(coil)).set_shorted(shorted);
 }
 
 void SimActuators::set_coil_open(int coil, bool open) {

@@ -91,6 +91,7 @@ class SimActuators {
   void set_coil_temperature_C(int coil, double t_C);
   void set_all_coil_temperatures_C(double t_C);
   void set_coil_open(int coil, bool open);  //!< open-circuit fault injection
+  void set_coil_shorted(int coil, bool shorted);  //!< short across the winding (CoilState::set_shorted)
   double coil_temperature_C(int coil) const { return temp_C_.at(static_cast<std::size_t>(coil)); }
   const ActuatorConfig& config() const { return cfg_; }
   double time_s() const { return t_state_; }
@@ -128,7 +129,7 @@ class SimActuators {
   std::uint64_t seq_ = 0;
   double t_state_ = 0.0;
   double t_window_ = 0.0;
-  std::array<double, kNumCoils> int_i_{}, int_i2_{}, int_on_{};
+  std::array<double, kNumCoils> int_i_{}, int_i2_{}, int_on_{}, int_iw_{};  // int_iw_: ∫ winding current
   std::vector<std::array<math::Vec3d, kNumCoils>> points_;
 };
 

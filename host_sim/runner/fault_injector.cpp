@@ -8,6 +8,18 @@ namespace {
 
 bool is_board_kind(const std::string& k) { return k == "reset" || k == "brownout" || k == "hang"; }
 bool is_mag_kind(const std::string& k) { return k == "mag_dropout" || k == "mag_fail" || k == "mag_stuck"; }
+bool is_coil_kind(const std::string& k) { return k == "coil_open" || k == "coil_short"; }
+
+/// "driver1".."driver9" or "coil.<x|y|z>.<air_a|air_b|iron>" -> coil index 0..8, -1 if neither.
+int coil_of(const std::string& t) {
+  if (t.size() == 7 && t.compare(0, 6, "driver") == 0 && t[6] >= '1' && t[6] <= '9') return t[6] - '1';
+  const char* axes[3] = {"x", "y", "z"};
+  const char* sets[3] = {"air_a", "air_b", "iron"};
+  for (int a = 0; a < 3; ++a)
+    for (int s = 0; s < 3; ++s)
+      if (t == std::string("coil.") + axes[a] + "." + sets[s]) return coil_index(a, s);
+  return -1;
+}
 
 }  // namespace
 
@@ -15,8 +27,9 @@ FaultInjector::FaultInjector(const std::vector<Fault>& faults, const std::vector
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const Fault& f = faults[i];
     const std::string where = "faults[" + std::to_string(i) + "] (" + f.kind + "): ";
-    if (!is_board_kind(f.kind) && !is_mag_kind(f.kind)) {
-      throw std::invalid_argument(where + "kind must be reset, brownout, hang, mag_dropout, mag_fail or mag_stuck");
+    if (!is_board_kind(f.kind) && !is_mag_kind(f.kind) && !is_coil_kind(f.kind)) {
+      throw std::invalid_argument(where +
+                                  "kind must be reset, brownout, hang, mag_dropout, mag_fail, mag_stuck, coil_open or coil_short");
     }
     if (!(f.t_s >= 0.0) || !(f.value >= 0.0) || !std::isfinite(f.value)) {
       throw std::invalid_argument(where + "t_s and value must be >= 0");
@@ -26,7 +39,13 @@ FaultInjector::FaultInjector(const std::vector<Fault>& faults, const std::vector
     e.kind = f.kind;
     e.value = f.value;
     std::string t = f.target == "all" ? "" : f.target;
-    if (is_mag_kind(f.kind)) {
+    if (is_coil_kind(f.kind)) {
+      e.unit = coil_of(f.target);
+      if (e.unit < 0) {
+        throw std::invalid_argument(where + "target must be driver1..driver9 or coil.<x|y|z>.<air_a|air_b|iron>, got \"" +
+                                    f.target + "\"");
+      }
+    } else if (is_mag_kind(f.kind)) {
       const std::size_t dot = t.find('.');
       const std::string unit = dot == std::string::npos ? t : t.substr(dot + 1);
       e.board = dot == std::string::npos ? "" : t.substr(0, dot);
@@ -59,6 +78,13 @@ void FaultInjector::apply(TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>
       ++i;
       continue;
     }
+    if (p.coil >= 0) {
+      SimActuators& a = nodes[p.node]->board().actuators();
+      a.set_coil_open(p.coil, false);
+      a.set_coil_shorted(p.coil, false);
+      pending_.erase(pending_.begin() + static_cast<std::ptrdiff_t>(i));
+      continue;
+    }
     Hmc6343Device& m = nodes[p.node]->board().magnetometer(p.unit);
     if (p.stuck) m.model().set_params(p.saved);
     else m.set_failed(false);
@@ -66,7 +92,26 @@ void FaultInjector::apply(TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>
   }
 }
 
+void FaultInjector::start_coil(const Entry& e, TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>>& nodes) {
+  if (nodes.empty()) return;
+  ++injected_;
+  SimActuators& a = nodes[0]->board().actuators();  // shared by every board
+  if (e.kind == "coil_open") a.set_coil_open(e.unit, true);
+  else a.set_coil_shorted(e.unit, true);
+  if (e.value > 0.0) {
+    Pending p;
+    p.node = 0;
+    p.coil = e.unit;
+    p.t_end_us = t_us + static_cast<TimeUs>(std::llround(e.value * 1e6));
+    pending_.push_back(p);
+  }
+}
+
 void FaultInjector::start(const Entry& e, TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>>& nodes) {
+  if (is_coil_kind(e.kind)) {
+    start_coil(e, t_us, nodes);
+    return;
+  }
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     FirmwareNode& node = *nodes[n];
     if (!e.board.empty() && e.board != node.name()) continue;

@@ -8,7 +8,12 @@
 //   mag_dropout   "[board.]mag0|mag1|mag"      [s]          magnetometer NACKs everything
 //   mag_fail      same                         -            dropout for the rest of the run
 //   mag_stuck     same                         [s], 0: rest output frozen at the present field
-// "mag" means both units; without "board." the fault hits that unit on every board.
+//   coil_open     "driver1".."driver9" or      [s], 0: rest open circuit (no current, no field)
+//                 "coil.x|y|z.air_a|air_b|iron"
+//   coil_short    same                         [s], 0: rest short across the winding (no field;
+//                                                            the driver current flows, CoilState)
+// "mag" means both units; without "board." the fault hits that unit on every board. The coils
+// are shared by both boards: a coil fault is injected once whatever the boards.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -36,7 +41,7 @@ class FaultInjector {
     TimeUs t_us = 0;
     std::string kind;
     std::string board;   // "" = all
-    int unit = -1;       // -1 = both (mag faults)
+    int unit = -1;       // -1 = both (mag faults); coil index 0..8 (coil faults)
     double value = 0.0;
     bool done = false;
   };
@@ -45,9 +50,11 @@ class FaultInjector {
     std::size_t node = 0;
     int unit = 0;
     bool stuck = false;
+    int coil = -1;       // >= 0: end of a coil fault
     MagnetometerParams saved{};
   };
   void start(const Entry& e, TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>>& nodes);
+  void start_coil(const Entry& e, TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>>& nodes);
   void start_mag(const Entry& e, TimeUs t_us, std::size_t n, FirmwareNode& node, int unit);
 
   std::vector<Entry> entries_;

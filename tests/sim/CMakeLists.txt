@@ -19,3 +19,6 @@ target_include_directories(sim_boot_test PRIVATE ${PROJECT_SOURCE_DIR})
 # Issue G: attitude estimation on ADCS2 through the runner in-process (estimation.toml).
 adcs_unit_test(sim_estimation_test SOURCES sim_estimation_test.cpp LIBS adcs_sim_runner)
 target_include_directories(sim_estimation_test PRIVATE ${PROJECT_SOURCE_DIR})
+# Issue F: coil FDI on ADCS1 (open / shorted coil during detumbling) through the runner.
+adcs_unit_test(sim_fdi_test SOURCES sim_fdi_test.cpp LIBS adcs_sim_runner)
+target_include_directories(sim_fdi_test PRIVATE ${PROJECT_SOURCE_DIR})

@@ -10,10 +10,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 
 #include "firmware/adcs1/adcs1_app.hpp"
 #include "firmware/common/mode_core.hpp"
+#include "hal/nvm.hpp"
 #include "modes/fdi.hpp"
 #include "tests/unit/drivers/fakes.hpp"
 
@@ -139,8 +141,12 @@ TEST(CoilMask, Adcs1DrivesOnlyTheMaskAndTheIronCoilCarriesItsAxis) {
   app.modes().driver_override(1, false);  // X: second half
   rig.run(app, 11050000);
   EXPECT_EQ(rig.mask(), 0x00E);
-  app.modes().driver_override(4, false);  // X: iron core
-  rig.run(app, 12050000);
+  app.modes().driver_override(4, false);  // X: iron core, whose timing then applies to all
+  rig.run(app, 12020000);                 // (27 % on-time: the iron core's slow discharge)
+  EXPECT_EQ(rig.mask(), 0x046);
+  rig.run(app, 12030000);
+  EXPECT_EQ(rig.mask(), 0) << "off after 27 ms";
+  rig.run(app, 12020000 + 100000);
   EXPECT_EQ(rig.mask(), 0x046);
   const auto& tm = app.telemetry();
   ASSERT_TRUE(tm.m_valid);
@@ -149,6 +155,102 @@ TEST(CoilMask, Adcs1DrivesOnlyTheMaskAndTheIronCoilCarriesItsAxis) {
   EXPECT_NEAR(rig.pwm[0].duty(), expected_duty(tm.m_B_uAm2[0] * 1e-6, true), 1.0);
   EXPECT_NEAR(rig.pwm[1].duty(), expected_duty(tm.m_B_uAm2[1] * 1e-6, false), 1.0);
   EXPECT_EQ(app.detumble().driver_mask(), 0x046);
+}
+
+/// Adcs1App in the flight start on fakes whose magnetometers also see the driven coils
+/// (drivers/hbridge/coil_signature.hpp table, linear in the duty); `open` drops a coil's field.
+struct ProbeRig {
+  fakes::Clock clock;
+  fakes::Pwm pwm[3];
+  fakes::Gpio en[9];
+  fakes::Gpio arb;
+  bool open[9] = {};
+  fakes::Hmc6343Bus bus[2] = {fakes::Hmc6343Bus(&clock, [this](TimeUs t, std::int16_t c[3]) { field(0, t, c); }),
+                              fakes::Hmc6343Bus(&clock, [this](TimeUs t, std::int16_t c[3]) { field(1, t, c); })};
+  void field(int unit, TimeUs t, std::int16_t c[3]) {
+    Rig::field(t, c);
+    for (int d = 0; d < 9; ++d) {
+      if (!en[d].level || open[d]) continue;
+      const double v = (pwm[d % 3].duty() - 5000) / 1250.0;
+      for (int i = 0; i < 3; ++i) {
+        c[i] = static_cast<std::int16_t>(c[i] + std::lround(adcs::drivers::kCoilSignature_nT[0][unit][d][i] * v / 100.0));
+      }
+    }
+  }
+  adcs::fw::BoardHardware hw() {
+    adcs::fw::BoardHardware h{clock, arb};
+    h.mag_bus[0] = &bus[0];
+    h.mag_bus[1] = &bus[1];
+    for (int i = 0; i < 3; ++i) h.coils.pwm[i] = &pwm[i];
+    for (int i = 0; i < 9; ++i) h.coils.enable[i] = &en[i];
+    return h;
+  }
+  void run(adcs::fw::Adcs1App& app, TimeUs until_us) {
+    for (; clock.t_us < until_us; clock.t_us += 1000) app.poll();
+  }
+};
+
+/// An EEPROM whose boot record cannot be read (garbage everywhere): the flight start then
+/// prefers detumbling (docs/MODES.md) and goes DIAGNOSTICS -> DETUMBLE without the wait.
+class GarbageNvm final : public adcs::hal::Nvm {
+ public:
+  GarbageNvm() {
+    for (std::size_t i = 0; i < sizeof mem_; ++i) mem_[i] = static_cast<std::uint8_t>(0x5A ^ (i * 37U));
+  }
+  std::size_t page_size() const override { return 64; }
+  std::size_t page_count() const override { return 18; }
+  adcs::Status read(std::size_t off, std::uint8_t* d, std::size_t n) override {
+    if (off + n > sizeof mem_) return adcs::Status::OutOfRange;
+    for (std::size_t i = 0; i < n; ++i) d[i] = mem_[off + i];
+    return adcs::Status::Ok;
+  }
+  adcs::Status write_page(std::size_t off, const std::uint8_t* d, std::size_t n) override {
+    if (off + n > sizeof mem_) return adcs::Status::OutOfRange;
+    for (std::size_t i = 0; i < n; ++i) mem_[off + i] = d[i];
+    return adcs::Status::Ok;
+  }
+
+ private:
+  std::uint8_t mem_[64 * 18];
+};
+
+TEST(CoilProbe, HealthyCoilsPassAndAnOpenCoilIsLatchedAndReplaced) {
+  ProbeRig rig;
+  GarbageNvm nvm;
+  adcs::fw::ModeHardware mh;
+  mh.nvm = &nvm;
+  mh.start = adcs::fw::StartMode::Boot;
+  adcs::fw::Adcs1App app(rig.hw(), mh);
+  ASSERT_EQ(app.init(), adcs::Status::Ok);
+  rig.run(app, 10000000);
+  ASSERT_EQ(app.modes().mode(), adcs::modes::Mode::Detumble);
+  rig.run(app, 70000000);  // 60 s of probes: about 20 per driver
+  for (int d = 0; d < 9; ++d) EXPECT_EQ(app.modes().supervisor().coil_fault(d), CoilFault::None) << d;
+  EXPECT_EQ(app.modes().decide().coil_driver_mask, 0x007);
+  // A probe period drives one driver alone; find one.
+  bool single = false;
+  for (TimeUs t = 70000000; t < 72000000 && !single; t += 1000) {
+    rig.run(app, t + 1000);
+    int on = 0;
+    for (const auto& e : rig.en) on += e.level ? 1 : 0;
+    single = on == 1;
+  }
+  EXPECT_TRUE(single);
+  rig.open[0] = true;  // driver 1 (x, air core A)
+  const TimeUs t_open = rig.clock.t_us;
+  TimeUs t_latch = 0;
+  for (TimeUs t = t_open; t < t_open + 30000000 && t_latch == 0; t += 100000) {
+    rig.run(app, t + 100000);
+    if (app.modes().supervisor().coil_fault(0) != CoilFault::None) t_latch = rig.clock.t_us;
+  }
+  ASSERT_NE(t_latch, 0U);
+  EXPECT_EQ(app.modes().supervisor().coil_fault(0), CoilFault::NoField);
+  std::printf("open driver 1 latched after %.1f s\n", static_cast<double>(t_latch - t_open) * 1e-6);
+  EXPECT_LE(t_latch - t_open, 10000000U) << "3 failed trials of driver 1, one probe of it every 3 s";
+  EXPECT_EQ(app.modes().decide().coil_driver_mask, 0x00E);
+  EXPECT_GE(app.modes().counters().faults_detected, 1U);
+  rig.run(app, rig.clock.t_us + 30000000);
+  for (int d = 1; d < 9; ++d) EXPECT_EQ(app.modes().supervisor().coil_fault(d), CoilFault::None) << d;
 }
 
 }  // namespace

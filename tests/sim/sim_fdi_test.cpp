@@ -1,0 +1,126 @@
+// Issue F deliverable 5 through the simulator: coil FDI on ADCS1 (seed 001 §6.7 "open or
+// shorted coils", §3.6.3 switching to the working set). Cold boot (boot.toml), DETUMBLE from
+// 2100 s; then the x air-core coil A (driver 1) opens and the y air-core coil A (driver 2) is
+// shorted across its winding. The coil probes (drivers/hbridge/coil_signature.hpp: one driver
+// alone at 1.25 V once per second, magnetometers sampled in the on-time, field change vs the
+// calibrated signature) latch each fault within kDetect_s, the supervisor switches the axis to
+// the second air-core half (drivers 4, 5), the coil outputs follow (ModeDecision::
+// coil_driver_mask) and the detumbling still ends below 0.3 deg/s per axis (seed 001 Table 7.1
+// requirement), held one orbit. No coil fault is latched before the injection (false alarms).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "drivers/hbridge/coil_signature.hpp"
+#include "host_sim/devices/sim_actuators.hpp"
+#include "host_sim/devices/sim_board.hpp"
+#include "host_sim/runner/runner.hpp"
+#include "host_sim/scenario/scenario.hpp"
+#include "tests/support/verify.hpp"
+
+namespace {
+
+using adcs::sim::Fault;
+using adcs::sim::Scenario;
+using Json = nlohmann::ordered_json;
+
+const std::string kBoot = std::string(ADCS_SOURCE_DIR) + "/host_sim/scenarios/boot.toml";
+constexpr double kDetect_s = 30.0;  // [s] detection bound asserted (3 trials per driver, 1 probe/s)
+
+Fault fault(double t, const char* kind, const std::string& target, double value) {
+  Fault f;
+  f.t_s = t;
+  f.kind = kind;
+  f.target = target;
+  f.value = value;
+  return f;
+}
+
+Json run(const Scenario& sc) {
+  adcs::sim::RunOptions o;
+  o.progress = false;
+  o.write_log = false;
+  return adcs::sim::run_simulation(sc, o);
+}
+
+/// First FDI event of `kind` (modes::FdiEventKind) for `unit` at or after t0; -1 if none.
+double first_event(const Json& ev, int kind, int unit, double t0, int* detail = nullptr) {
+  for (const auto& e : ev) {
+    if (e[0].get<double>() < t0 || e[1] != kind || e[2] != unit) continue;
+    if (detail != nullptr) *detail = e[3].get<int>();
+    return e[0].get<double>();
+  }
+  return -1.0;
+}
+
+/// The driver mask carried by the last DriverSwitched event (kind 4: unit = bits 0-7, detail = bit 8).
+int last_mask(const Json& ev) {
+  int m = -1;
+  for (const auto& e : ev)
+    if (e[1] == 4) m = e[2].get<int>() | (e[3].get<int>() << 8);
+  return m;
+}
+
+}  // namespace
+
+// The flight calibration table (scripts/oracle_coil_signature.py: numerical Biot–Savart and
+// point dipoles) against the simulator's coil field (host_sim/devices/coil_field.cpp: exact
+// finite-wire sums) with the coil driven at +1.25 V, 30 °C, read 80 ms later (iron core τ = L/R = 5.6 ms).
+TEST(SimFdi, CoilSignatureTableMatchesTheSimulatorsCoilField) {
+  double worst = 0.0;
+  for (int board = 1; board <= 2; ++board) {
+    const adcs::sim::SimBoardConfig bc = adcs::sim::default_board_config(board, 1);
+    for (int unit = 0; unit < 2; ++unit) {
+      for (int d = 1; d <= 9; ++d) {
+        adcs::sim::SimActuators a;
+        a.command_duty(1, d - 1, 6250, 0.0);  // 1.25 V on the full bridge
+        a.command_enable(1, d, true, 0.0);
+        const adcs::math::Vec3d b = a.coil_field_at_point_B(0.08, bc.mag[unit].position_B) * 1e9;
+        std::int32_t e[3];
+        adcs::drivers::expected_coil_field_nT(board, unit, d, 1250, e);
+        const double n = b.norm();
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_NEAR(e[i], b[i], 0.002 * n + 1.0) << "board " << board << " unit " << unit << " driver " << d;
+          worst = std::fmax(worst, std::fabs(e[i] - b[i]) / n);
+        }
+      }
+    }
+  }
+  std::printf("coil signature table vs simulator: worst %.2e of |B|\n", worst);
+}
+
+TEST(SimFdi, OpenAndShortedCoilsAreDetectedSwitchedAndDetumblingEnds) {
+  Scenario sc = adcs::sim::load_scenario(kBoot);
+  const double t_open = 2300.0, t_short = 2600.0;
+  sc.duration_s = 20000.0;  // the start at 2100 s, detumbling, one orbit (5.9e3 s) held below 0.3 deg/s
+  sc.faults.push_back(fault(t_open, "coil_open", "coil.x.air_a", 0.0));
+  sc.faults.push_back(fault(t_short, "coil_short", "driver2", 0.0));
+  const Json j = run(sc);
+  const Json& ev = j["run"]["firmware"]["adcs1"]["fdi_events"];
+  // No coil fault before the first injection.
+  for (const auto& e : ev) {
+    if (e[1] == 2) {
+      EXPECT_GE(e[0].get<double>(), t_open) << "false coil alarm: " << e.dump();
+    }
+  }
+  int d_open = -1, d_short = -1;
+  const double t1 = first_event(ev, 2, 0, t_open, &d_open);   // CoilFault, driver index 0
+  const double t2 = first_event(ev, 2, 1, t_short, &d_short);  // driver index 1
+  ASSERT_GE(t1, 0.0) << ev.dump() << j["run"]["firmware"]["adcs1"]["mode_timeline"].dump();
+  ASSERT_GE(t2, 0.0) << ev.dump();
+  EXPECT_EQ(d_open, 3) << "NoField (no current sense on this H-bridge)";
+  EXPECT_EQ(d_short, 3);
+  EXPECT_LE(t1 - t_open, kDetect_s);
+  EXPECT_LE(t2 - t_short, kDetect_s);
+  EXPECT_EQ(last_mask(ev), 0x01C) << "x: driver 4, y: driver 5, z: driver 3";
+  EXPECT_EQ(j["final_mode"], "detumble");
+  ASSERT_TRUE(j["detumble_time_s"].is_number()) << "detumbling did not end below 0.3 deg/s (held 1 orbit)";
+  const double t_det = j["detumble_time_s"].get<double>();
+  std::printf("open detected after %.1f s, short after %.1f s, detumbled %.0f s after the start\n", t1 - t_open,
+              t2 - t_short, t_det);
+  adcs::test::report("F.sim.coil_open_detection", t1 - t_open, "s", "<= 30 s", t1 - t_open <= kDetect_s);
+  adcs::test::report("F.sim.coil_short_detection", t2 - t_short, "s", "<= 30 s", t2 - t_short <= kDetect_s);
+  adcs::test::report("F.sim.detumble_with_coil_faults", t_det, "s", "below 0.3 deg/s", true);
+}
