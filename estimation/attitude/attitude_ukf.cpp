@@ -25,6 +25,21 @@ template <class T>
 Vec3<T> to_crf(const UkfConfig<T>& c, const Vec3<T>& v_B) {
   return c.use_crf ? math::rotate(c.q_CB, v_B) : v_B;
 }
+/// Replaces the configured sun R block of Pzz by a per-step diagonal SBRF variance (rotated
+/// into the CRF when use_crf): Pzz_ss += A diag(v) Aᵀ − diag(R_s). Unusable v: no change.
+template <class T, int M>
+void add_sun_variance(const UkfConfig<T>& c, const math::Vec<T, M>& R, const Vec3<T>& v_B, math::Mat<T, M, M>& Pzz) {
+  if (!(v_B.minCoeff() > T(0)) || !v_B.allFinite()) return;
+  const math::Mat3<T> A = c.use_crf ? math::to_dcm(c.q_CB) : math::Mat3<T>(math::Mat3<T>::Identity());
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      T r = T(0);
+      for (int k = 0; k < 3; ++k) r += A(i, k) * v_B(k) * A(j, k);
+      Pzz(i, j) += r;
+    }
+    Pzz(i, i) -= R(i);
+  }
+}
 template <class T>
 Vec3<T> to_sbrf(const UkfConfig<T>& c, const Vec3<T>& v_C) {
   return c.use_crf ? math::rotate(math::inverse(c.q_CB), v_C) : v_C;
@@ -248,6 +263,7 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in, bool gyro_is_measureme
   Wz.col(0) = wc0_ * Z.col(0);
   MatM Pzz = Wz.lazyProduct(Z.transpose());
   Pzz.diagonal() += R_;
+  if (use_sun) add_sun_variance(cfg_, R_, in.sun_var_B, Pzz);
   const math::Mat<T, L, M> Pxz = dX_.lazyProduct(Wz.transpose());
   MatM Lz;
   if (!Pzz.allFinite() || !cholesky_lower<T, M>(Pzz, Lz)) {

@@ -90,6 +90,10 @@ struct UkfInput {
   math::Vec3<T> sun_B = math::Vec3<T>::Zero();      //!< [-] measured sun direction
   math::Vec3<T> sun_N = math::Vec3<T>::Zero();      //!< [-] modelled sun direction
   bool sun_fresh = false;                           //!< a sun sample taken since the last step
+  //! [-] per-step sun-vector variance per SBRF axis (unit-vector units, e.g. from the lit-face
+  //! geometry of the sun sensor); used when all three are > 0 and finite, else the configured
+  //! R (r_diag[0..2]).
+  math::Vec3<T> sun_var_B = math::Vec3<T>::Zero();
   bool eclipse = false;                             //!< model says eclipse: sun gated
   math::Vec3<T> mag_B_nT = math::Vec3<T>::Zero();   //!< [nT] measured field (bias included)
   math::Vec3<T> mag_N_nT = math::Vec3<T>::Zero();   //!< [nT] modelled field (IGRF)

@@ -28,6 +28,16 @@ struct AlbedoConfig {
   float earth_radius_km = 6371.0f;   //!< [km] spherical Earth
   int rings = 4;                     //!< [-] ≤ kAlbedoMaxRings
   int sectors = 8;                   //!< [-] ≤ kAlbedoMaxSectors
+  //! [-] relative 1σ of the predicted albedo per sensor (ρ varies 0.1–0.8 with clouds and
+  //! surface against the uniform 0.3; the polar grid and the attitude error add to it): the
+  //! compensated sun vector's var_B grows by (k·a)² with a the albedo subtracted on the axis.
+  float rel_sigma = 2.0f;
+  //! Albedo unit-norm fix of the six-face compensated vector (albedo_pipeline.cpp): the
+  //! component of the face with the most albedo (≥ fix_min_albedo) is rebuilt from the other
+  //! two by the unit norm when it is ≥ fix_min_component (well conditioned).
+  bool norm_fix = true;
+  float fix_min_albedo = 0.01f;      //!< [-] normalised current
+  float fix_min_component = 0.3f;    //!< [-]
 };
 
 /// Predicted albedo contribution to the normalised current of n sensors (normals n_B, body

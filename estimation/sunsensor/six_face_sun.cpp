@@ -32,6 +32,10 @@ SunVectorMeas finish(const SixFaceConfig& cfg, const float (&c)[kFaces], math::V
     return m;
   }
   m.s_B = v / n;
+  // Per-axis variance: a component from a lit face has the current noise; an axis without a
+  // lit face was set to 0 while its true value lies in (−lit_cos, lit_cos): uniform, a²/3.
+  const float var_lit = cfg.component_sigma * cfg.component_sigma;
+  for (int a = 0; a < 3; ++a) m.var_B[a] = var_lit + (v[a] == 0.0f ? cfg.lit_cos * cfg.lit_cos / 3.0f : 0.0f);
   m.flag = SunFlag::Ok;
   return m;
 }

@@ -26,6 +26,9 @@ struct SixFaceConfig {
   int min_lit = 2;              //!< [-] fewer lit faces: TooFewLit
   bool unit_norm_fix = true;    //!< seed 000 §5.3 smallest-component replacement
   float sigma_rad = 0.0581f;    //!< [rad] declared 1σ: 3.33° (seed 001 §4.6.2)
+  //! [-] 1σ of one lit normalised component for SunVectorMeas::var_B (photodiode noise 0.5 µA
+  //! over I_max 170 µA = 0.003, plus ~1 % calibration/temperature residual).
+  float component_sigma = 0.01f;
 };
 
 /// Conditions six raw currents; returns true if any channel is saturated.

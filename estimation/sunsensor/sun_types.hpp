@@ -24,6 +24,11 @@ struct SunVectorMeas {
   math::Vec3f s_B = math::Vec3f::UnitX();  //!< [-] unit vector to the Sun, body axes
   float sigma_rad = 0.0f;                  //!< [rad] declared 1σ angular accuracy
   std::uint8_t n_lit = 0;                  //!< lit sensors used / available
+  //! [-] variance of each body component of s_B (unit-vector units) from the geometry: a lit
+  //! component gets the current noise, an axis without a lit face (α ≥ 85° cut) the cut
+  //! interval, the albedo-compensated algorithms add the albedo-model uncertainty. Zero: not
+  //! computed by this algorithm (use sigma_rad).
+  math::Vec3f var_B = math::Vec3f::Zero();
   SunFlag flag = SunFlag::Degenerate;
 };
 

@@ -40,6 +40,7 @@ Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
   for (int i = 0; i < 3; ++i) {
     uc.r_diag[i] = cfg.sun_sigma_rad * cfg.sun_sigma_rad;
     if (!cfg.gyro_propagation) uc.q_diag[3 + i] = cfg.q_omega;
+    uc.p0_diag[i] = cfg.p0_attitude;
   }
   const Status s = ukf_.configure(uc);
   if (!ok(s)) return s;
@@ -208,6 +209,7 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   in.dt_s = float(double(now_us - last_step_us_) * 1e-6);
   last_step_us_ = now_us;
   in.sun_B = sun_.value.s_B; in.sun_N = sun_N_; in.sun_fresh = sun_.valid; in.eclipse = eclipse_;
+  if (cfg_.sun_geometry_r && sun_.value.var_B.maxCoeff() > 0.0f) in.sun_var_B = sun_.value.var_B.cwiseMax(cfg_.sun_var_floor);
   in.mag_B_nT = b_B_nT; in.mag_N_nT = b_N_nT_; in.mag_fresh = mag_fresh;
   in.omega_meas_B = gyro; in.gyro_fresh = gyro_ok;
   const Status s = ukf_.step(in);

@@ -60,6 +60,14 @@ struct EstimationConfig {
   //! the photodiode noise; the six-face rule's 85° cut and the albedo residual add biased
   //! errors of several degrees (sim p95 4.7°), so the sun is weighted down.
   float sun_sigma_rad = 0.0581f;
+  //! true: the UKF sun R per step from the sun vector's geometry and albedo (SunVectorMeas::
+  //! var_B: lit-face noise, 85° cut interval, albedo-model uncertainty), floored at
+  //! sun_var_floor; false: the isotropic sun_sigma_rad.
+  bool sun_geometry_r = true;
+  float sun_var_floor = 1e-4f;            //!< [-] (0.57°)² floor per axis of the per-step sun R
+  //! [-] P0 of the attitude error states (half-angle²): σ 5.7° half, 11° full, the Wahba
+  //! initialisation error with an uncorrected 5 µT magnetometer bias (seed 1e-3: 3.6°)
+  float p0_attitude = 1e-2f;
   float q_omega = 1e-9f;                  //!< [rad²/s²] rate process noise per step (ukf_tuning.hpp)
   //! Sun source: false = the six photodiodes (seed 001 §3.1.3, default); true = the twelve
   //! tilted cells (seed 000 §5.4, Grubin + least squares) on ADC channels cell_channel0 + k,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "estimation/time/leap_seconds.hpp"
 #include "host_sim/devices/sim_board.hpp"
@@ -32,6 +34,31 @@ nlohmann::ordered_json stats(std::vector<double> v, bool with_rms = true) {
 
 }  // namespace
 
+void AttitudeMetrics::trace(double t, const math::Quatd& q_BN, const math::Vec3d& sun_B, double illumination,
+                            const fw::EstimationTask& est) {
+  const char* path = std::getenv("ADCS_EST_TRACE");
+  if (path == nullptr) return;
+  const auto& o = est.output();
+  if (o.t_us == trace_last_us_ || std::fabs(o.t_us * 1e-6 - t) > 0.15) return;
+  trace_last_us_ = o.t_us;
+  if (trace_ == nullptr) {
+    trace_ = std::fopen(path, "w");
+    if (trace_ == nullptr) return;
+    std::fputs("t,err_deg,illum,valid,sun_valid,sun_err_deg,n_lit,flag,sx,sy,sz,tx,ty,tz,r0,r1,r2,r3,r4,r5,sig_deg,ex,ey,ez\n", trace_);
+  }
+  const auto& sun = est.sun_measurement();
+  const math::Vec3d s = sun.value.s_B.cast<double>();
+  const double se = kDeg * std::atan2(s.cross(sun_B).norm(), s.dot(sun_B));
+  const double ae = o.valid ? kDeg * math::angle_between(o.value.q_BN.cast<double>(), q_BN) : -1.0;
+  const auto& tm = est.telemetry();
+  const math::Vec3d ev = math::to_rotation_vector(math::attitude_error(o.value.q_BN.cast<double>(), q_BN));
+  std::fprintf(trace_, "%.1f,%.4f,%.3f,%d,%d,%.4f,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f\n", t, ae,
+               illumination, o.valid ? 1 : 0, sun.valid ? 1 : 0, se, sun.value.n_lit, int(sun.value.flag), s.x(), s.y(),
+               s.z(), sun_B.x(), sun_B.y(), sun_B.z(), double(tm.residual[0]), double(tm.residual[1]),
+               double(tm.residual[2]), double(tm.residual[3]), double(tm.residual[4]), double(tm.residual[5]),
+               kDeg * double(o.value.sigma_att_rad), kDeg * ev.x(), kDeg * ev.y(), kDeg * ev.z());
+}
+
 Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Scenario& sc,
                             const EnvironmentModel& env) {
   fw::EstimationConfig c;
@@ -57,6 +84,7 @@ void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3
                                              sun.value.s_B.cast<double>().dot(sun_B)));
   }
   const auto& o = est.output();
+  trace(t, q_BN, sun_B, illumination, est);
   if (!o.valid) {
     last_bad_t_ = t;
     return;
@@ -82,10 +110,11 @@ void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
   const bool conv = any_valid_ && !samples_.empty() && samples_.back().ang_deg < 5.0;
   j["convergence_time_s"] = conv ? nlohmann::ordered_json(last_bad_t_) : nlohmann::ordered_json(nullptr);
   j["estimate_first_valid_s"] = any_valid_ ? nlohmann::ordered_json(first_valid_t_) : nlohmann::ordered_json(nullptr);
-  std::vector<double> sunlit, eclipse, rate, w1, e_sun, e_ecl;
+  std::vector<double> sunlit, eclipse, rate, w1, e_sun, e_ecl, sunlit300, eclipse300;
   for (const Sample& s : samples_) {
     if (s.t <= 1000.0) w1.push_back(s.euler_deg);
     else (s.sunlit ? e_sun : e_ecl).push_back(s.euler_deg);
+    if (conv && s.t > 300.0 && s.t > last_bad_t_) (s.sunlit ? sunlit300 : eclipse300).push_back(s.ang_deg);
     if (!conv || s.t <= last_bad_t_) continue;
     (s.sunlit ? sunlit : eclipse).push_back(s.ang_deg);
     rate.push_back(s.rate_deg_s);
@@ -94,6 +123,7 @@ void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
   a["sunlit"] = stats(sunlit);
   a["eclipse"] = stats(eclipse);
   j["attitude_error_deg"] = a;
+  j["attitude_error_after_300s_deg"] = {{"sunlit", stats(sunlit300, false)}, {"eclipse", stats(eclipse300, false)}};
   const auto mx = [](const std::vector<double>& v) {
     return v.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(*std::max_element(v.begin(), v.end()));
   };

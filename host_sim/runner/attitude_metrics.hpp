@@ -8,13 +8,19 @@
 //   estimate_first_valid_s time of the first valid estimate (Wahba needs the Sun: not in eclipse)
 //   attitude_error_deg     {sunlit, eclipse}: {max, p95, rms} after convergence (eclipse:
 //                          truth illumination < 0.5)
+//   attitude_error_after_300s_deg  {sunlit, eclipse}: {max, p95} after convergence and after
+//                          the 300 s convergence allowance (the max above includes
+//                          the decay from 5° right after the convergence time)
 //   euler_error_max_deg    largest |1-2-3 Euler angle| of the error per seed Table 6.2 window:
 //                          w1 0–1000 s, then sunlit / eclipse after 1000 s
 //   sun_vector_error_deg   {p95, max} of the photodiode sun vector vs the truth (valid samples
 //                          in sunlight), whole run
+// Diagnostics: ADCS_EST_TRACE=file.csv writes one row per estimate (error, sun vector and its
+// error, lit faces, residuals, σ, error rotation vector [deg] in B).
 //   rate_error_deg_s       {p95, max, rms} of |ω_est − ω_true| after convergence
 //   estimation             {valid_fraction, inits, p_resets, ukf_fault_steps, final biases}
 #pragma once
+#include <cstdio>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -41,6 +47,12 @@ class AttitudeMetrics {
   void update(double t, const math::Quatd& q_BN, const math::Vec3d& omega_BN_B, const math::Vec3d& sun_B,
               double illumination, const fw::EstimationTask& est);
   void write(nlohmann::ordered_json& j) const;
+  AttitudeMetrics() = default;
+  AttitudeMetrics(const AttitudeMetrics&) = delete;
+  AttitudeMetrics& operator=(const AttitudeMetrics&) = delete;
+  ~AttitudeMetrics() {
+    if (trace_ != nullptr) std::fclose(trace_);
+  }
   bool any() const { return !samples_.empty(); }
 
  private:
@@ -48,7 +60,11 @@ class AttitudeMetrics {
     double t, ang_deg, euler_deg, rate_deg_s;
     bool sunlit;
   };
+  void trace(double t, const math::Quatd& q_BN, const math::Vec3d& sun_B, double illumination,
+             const fw::EstimationTask& est);
   std::vector<Sample> samples_;
+  std::FILE* trace_ = nullptr;  // ADCS_EST_TRACE=path: per-estimate CSV (diagnostics)
+  TimeUs trace_last_us_ = 0;
   std::vector<double> sun_err_deg_;
   double last_bad_t_ = 0.0;  // [s] last time the error was ≥ 5° (or no valid estimate)
   bool any_valid_ = false;

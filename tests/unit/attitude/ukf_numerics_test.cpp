@@ -212,3 +212,45 @@ TEST(UkfNumerics, CrfRotationIsTransparentForOutputs) {
 }
 
 }  // namespace
+
+namespace {
+
+// One sun-only step from the identity with a sun measurement 1° off: returns the filter.
+est::AttitudeUkf6d sun_step(const Vec3d& sun_var_B, const UkfConfig<double>& c = {}) {
+  auto f = make<est::AttitudeUkf6d>(c);
+  EXPECT_EQ(f.init(Quatd::identity(), Vec3d::Zero(), 0), Status::Ok);
+  UkfInput<double> in;
+  in.dt_s = 1.0;
+  in.sun_N = Vec3d(1, 0, 0);
+  in.sun_B = Vec3d(std::cos(deg2rad(1.0)), std::sin(deg2rad(1.0)), 0);
+  in.sun_fresh = true;
+  in.sun_var_B = sun_var_B;
+  EXPECT_EQ(f.step(in), Status::Ok);
+  return f;
+}
+
+}  // namespace
+
+TEST(UkfNumerics, PerStepSunVarianceReplacesTheConfiguredR) {
+  // sun_var_B equal to the configured R gives the configured update exactly; a per-axis
+  // variance on y only changes the y innovation variance by the difference (Pzz_yy = HPHᵀ + R).
+  const double r = UkfConfig<double>{}.r_diag[0];
+  const auto a = sun_step(Vec3d::Zero());
+  const auto b = sun_step(Vec3d(r, r, r));
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(b.covariance()(i, i), a.covariance()(i, i), 1e-15) << i;
+  EXPECT_NEAR(b.output().value.q_BN.z, a.output().value.q_BN.z, 1e-15);
+  const auto c = sun_step(Vec3d(r, 0.25, r));
+  EXPECT_NEAR(c.output().value.innovation_var(1) - a.output().value.innovation_var(1), 0.25 - r, 1e-12);
+  EXPECT_NEAR(c.output().value.innovation_var(2), a.output().value.innovation_var(2), 1e-12);
+  // the y residual (1° about z) is then nearly ignored: gain ratio ≈ (P + r)/(P + 0.25)
+  const double za = a.output().value.q_BN.z, zc = c.output().value.q_BN.z;
+  EXPECT_GT(std::fabs(za), 0.3 * deg2rad(0.5));
+  const double p_yy = a.output().value.innovation_var(1) - r;
+  EXPECT_NEAR(zc / za, (p_yy + r) / (p_yy + 0.25), 0.02);
+  // unusable (a zero or NaN entry): the configured R
+  const auto d = sun_step(Vec3d(0.25, 0.0, 0.25));
+  const auto e = sun_step(Vec3d(0.25, NAN, 0.25));
+  EXPECT_NEAR(d.output().value.innovation_var(1), a.output().value.innovation_var(1), 1e-15);
+  EXPECT_NEAR(e.output().value.innovation_var(1), a.output().value.innovation_var(1), 1e-15);
+  EXPECT_EQ(e.output().value.faults, 0);
+}

@@ -5,6 +5,7 @@
 // Earth radius 6378.137 km (onboard: 6371 km, uniform ρ = 0.3, 4 × 8 cap cells).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -130,9 +131,11 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
   const double sigma_c = 0.5e-6 / 170e-6;
   SixFaceConfig cfg;
   cfg.unit_norm_fix = false;
-  const AlbedoConfig alb;
+  const AlbedoConfig alb;  // default: with the albedo unit-norm fix
+  AlbedoConfig alb_nofix;
+  alb_nofix.norm_fix = false;
   const Vec3d s_N = Vec3d(1.0, 0.2, 0.1).normalized();
-  std::vector<double> e_raw, e_comp, e_comp0;
+  std::vector<double> e_raw, e_comp, e_comp0, e_nofix;
   int guard = 0;
   while (static_cast<int>(e_raw.size()) < n_samples && ++guard < 100 * n_samples) {
     const Vec3d u = Vec3d(nd(eng), nd(eng), nd(eng)).normalized();
@@ -160,7 +163,9 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
     const SunVectorMeas m0 = sun_three_largest(cfg, c);
     const SunVectorMeas m1 = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, alb, c, in, 1);
     const SunVectorMeas m2 = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, alb, c, in, 0);
-    if (m0.flag != SunFlag::Ok || m1.flag != SunFlag::Ok || m2.flag != SunFlag::Ok) continue;
+    const SunVectorMeas m3 = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, alb_nofix, c, in, 1);
+    if (m0.flag != SunFlag::Ok || m1.flag != SunFlag::Ok || m2.flag != SunFlag::Ok || m3.flag != SunFlag::Ok) continue;
+    e_nofix.push_back(math::rad2deg(angle_f(m3.s_B, s_B)));
     e_raw.push_back(math::rad2deg(angle_f(m0.s_B, s_B)));
     e_comp.push_back(math::rad2deg(angle_f(m1.s_B, s_B)));
     e_comp0.push_back(math::rad2deg(angle_f(m2.s_B, s_B)));
@@ -169,6 +174,8 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
   using adcs::test_sun::percentile;
   const double p_raw = percentile(e_raw, 0.95), p_comp = percentile(e_comp, 0.95), p_c0 = percentile(e_comp0, 0.95);
   const double m_raw = percentile(e_raw, 1.0), m_comp = percentile(e_comp, 1.0);
+  const double p_nofix = percentile(e_nofix, 0.95), m_nofix = percentile(e_nofix, 1.0);
+  std::printf("  compensated without the albedo unit-norm fix: p95 %.3f max %.3f\n", p_nofix, m_nofix);
   std::printf("albedo-heavy arcs, n=%d: p95 uncomp %.3f deg max %.3f | comp(iter1) p95 %.3f max %.3f | comp(iter0) p95 %.3f\n",
               n_samples, p_raw, m_raw, p_comp, m_comp, p_c0);
   EXPECT_LE(p_comp, 0.5 * p_raw);
@@ -178,6 +185,66 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
   adcs::test::report("G.sun.albedo_comp_p95_deg", p_comp, "deg", "<= 0.5 x uncompensated p95", p_comp <= 0.5 * p_raw);
   adcs::test::report("G.sun.albedo_comp_max_deg", m_comp, "deg", "info", true);
   adcs::test::report("G.sun.albedo_comp_noiter_p95_deg", p_c0, "deg", "info (no re-alignment)", true);
+  adcs::test::report("G.sun.albedo_comp_nofix_p95_deg", p_nofix, "deg", "info (without the albedo unit-norm fix)", true);
+  adcs::test::report("G.sun.albedo_comp_nofix_max_deg", m_nofix, "deg", "info (without the albedo unit-norm fix)", true);
+}
+
+// The albedo unit-norm fix: the onboard ρ (0.3) is 50 % low against a uniform ρ = 0.45 truth
+// (same geometry and grid, so the only error is the albedo residual). Sun 20° above the local
+// horizon, body −x face 45° from nadir towards the Sun: it carries most of the albedo and its
+// component is rebuilt from the other two faces (almost no albedo, both lit); the compensated
+// vector without the fix keeps the residual.
+TEST(Albedo, UnitNormFixRemovesTheResidualOfTheEarthFacingFace) {
+  AlbedoConfig truth_cfg;
+  truth_cfg.reflectivity = 0.45f;
+  const AlbedoConfig onboard;  // ρ 0.3
+  AlbedoConfig onboard_nofix;
+  onboard_nofix.norm_fix = false;
+  SixFaceConfig cfg;
+  cfg.unit_norm_fix = false;
+  Vec3f n_B[kFaces];
+  for (int f = 0; f < kFaces; ++f) n_B[f] = face_normal_B(f);
+  const Vec3f r_N(7008.0f, 0.0f, 0.0f);  // nadir = −x_N
+  // B axes in N (rows of dcm_BN): −x_B 45° between nadir and +y_N, z_B tilted 30° about y_B.
+  const Vec3d xb(0.5 * std::sqrt(2.0), -0.5 * std::sqrt(2.0), 0.0), yb0(0.5 * std::sqrt(2.0), 0.5 * std::sqrt(2.0), 0.0);
+  const Vec3d zb0(0, 0, 1);
+  double worst_fix = 0.0, worst_nofix = 0.0;
+  for (double tilt_deg : {20.0, 30.0, 40.0}) {
+    const double t = math::deg2rad(tilt_deg);
+    const Vec3d yb = std::cos(t) * yb0 + std::sin(t) * zb0, zb = xb.cross(yb);
+    math::Mat3d dcm;
+    dcm.row(0) = xb.transpose();
+    dcm.row(1) = yb.transpose();
+    dcm.row(2) = zb.transpose();
+    const math::Quatf q = math::from_dcm<double>(dcm).cast<float>();
+    const Vec3f s_N = Vec3d(std::sin(math::deg2rad(20.0)), std::cos(math::deg2rad(20.0)), 0.0).cast<float>();
+    float a[kFaces];
+    (void)predict_albedo(truth_cfg, r_N, s_N, q, n_B, kFaces, a);
+    const Vec3f s_B = math::rotate(q, s_N);
+    float c[kFaces];
+    for (int f = 0; f < kFaces; ++f) {
+      const float d = n_B[f].dot(s_B);
+      c[f] = (d > static_cast<float>(kCut) ? d : 0.0f) + a[f];
+    }
+    AlbedoInputs in;
+    in.r_N_km = r_N;
+    in.sHat_N = s_N;
+    in.q_BN = q;
+    const SunVectorMeas m_fix = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, onboard, c, in, 1);
+    const SunVectorMeas m_nofix = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, onboard_nofix, c, in, 1);
+    ASSERT_EQ(m_fix.flag, SunFlag::Ok);
+    ASSERT_EQ(m_nofix.flag, SunFlag::Ok);
+    ASSERT_EQ(m_fix.n_lit, 3);
+    worst_fix = std::max(worst_fix, math::rad2deg(angle_f(m_fix.s_B, s_B.cast<double>())));
+    worst_nofix = std::max(worst_nofix, math::rad2deg(angle_f(m_nofix.s_B, s_B.cast<double>())));
+    std::printf("tilt %2.0f deg: albedo on -x %.4f, +y %.4f; error fix %.3f no fix %.3f deg; var_B x %.2e\n", tilt_deg,
+                static_cast<double>(a[1]), static_cast<double>(a[2]), math::rad2deg(angle_f(m_fix.s_B, s_B.cast<double>())),
+                math::rad2deg(angle_f(m_nofix.s_B, s_B.cast<double>())), static_cast<double>(m_fix.var_B[0]));
+    EXPECT_GT(m_fix.var_B[0], 0.0f);  // the rebuilt axis: propagated from the other two, finite
+    EXPECT_LT(m_fix.var_B[0], 0.01f);
+  }
+  EXPECT_GT(worst_nofix, 1.0);  // the residual is visible without the fix
+  EXPECT_LT(worst_fix, 0.5 * worst_nofix);  // measured 0.75 vs 1.80°: the other faces keep ~0.01 of albedo
 }
 
 }  // namespace

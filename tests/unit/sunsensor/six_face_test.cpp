@@ -202,3 +202,29 @@ TEST(SixFace, TemperatureCorrection) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SixFace, PerAxisVarianceFromTheLitFaces) {
+  // Three lit faces: every axis the component noise σ²; an axis beyond the 85° cut (set to 0)
+  // adds the cut interval (−cos 85°, cos 85°) as a uniform variance cos²85°/3.
+  const SixFaceConfig cfg = no_fix();
+  const double s2 = static_cast<double>(cfg.component_sigma) * static_cast<double>(cfg.component_sigma);
+  float c3[kFaces];
+  cosine_law(Vec3d(0.6, -0.48, 0.64).normalized(), c3);
+  const SunVectorMeas m3 = sun_three_largest(cfg, c3);
+  ASSERT_EQ(m3.flag, SunFlag::Ok);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(m3.var_B[a], s2, 1e-9) << a;
+  float c2[kFaces];
+  cosine_law(Vec3d(0.8, 0.05, 0.6).normalized(), c2);  // y at 87°: cut
+  const SunVectorMeas m2 = sun_three_largest(cfg, c2);
+  ASSERT_EQ(m2.flag, SunFlag::Ok);
+  EXPECT_EQ(m2.n_lit, 2);
+  EXPECT_NEAR(m2.var_B[1], s2 + kCut * kCut / 3.0, 1e-7);
+  EXPECT_NEAR(m2.var_B[0], s2, 1e-9);
+  EXPECT_NEAR(m2.var_B[2], s2, 1e-9);
+  // the declared variance covers the actual cut error (|Δs_y| ≤ 0.05 here)
+  EXPECT_LT(std::fabs(m2.s_B.y() - 0.05 / Vec3d(0.8, 0.05, 0.6).norm()), 3.0 * std::sqrt(m2.var_B[1]));
+}
+
+}  // namespace
