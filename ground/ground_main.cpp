@@ -10,6 +10,7 @@
 
 #include "can_protocol/csp_types.hpp"
 #include "ground/errors.hpp"
+#include "ground/mag_calibration.hpp"
 #include "ground/session.hpp"
 
 using namespace adcs::ground;
@@ -133,6 +134,16 @@ int main(int argc, char** argv) {
   std::uint64_t floor = 0;
   rekey->add_option("--floor", floor, "replay-counter floor (above any sequence number used before)")->capture_default_str();
   rekey->callback([&] { action = [&](Session& s) { return verb_rekey(s, node, a2, floor); }; });
+
+  auto* calmag = app.add_subcommand("calibrate-mag", "magnetometer hard/soft iron from a dump CSV: calibrate-mag FILE "
+                                                     "[--raw PREFIX] [--ref PREFIX] [--field F] (no bus)");
+  calmag->add_option("FILE", a2)->required();
+  std::string cal_raw, cal_ref;
+  double cal_field = 0.0;
+  calmag->add_option("--raw", cal_raw, "raw columns <PREFIX>_x/_y/_z (default: mag_raw*, mag*count*, mag*, fw_b_B)");
+  calmag->add_option("--ref", cal_ref, "reference field columns (default: b_B if present)");
+  calmag->add_option("--field", cal_field, "constant field magnitude in the raw unit when there is no reference column");
+  calmag->callback([&] { action = [&](Session& s) { return verb_calibrate_mag(s, a2, cal_raw, cal_ref, cal_field); }; });
 
   // `count` defaults: ping 1; watch 0 (forever) unless given.
   watch->preparse_callback([&](std::size_t) { count = 0; });
