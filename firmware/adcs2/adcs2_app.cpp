@@ -1,6 +1,17 @@
 #include "firmware/adcs2/adcs2_app.hpp"
 
 namespace adcs::fw {
+namespace {
+
+/// Table 3.11 gating of the ADCS2 estimator, plus DETUMBLE (rate for the omega_hys1 guard).
+bool estimator_runs(const ModeDecision& d, modes::Mode m) { return d.estimate || m == modes::Mode::Detumble; }
+
+/// POINTING drives the coils (controller Advanced, actuators allowed).
+bool pointing_drives(const ModeDecision& d) { return d.controller == modes::Controller::Advanced && d.actuators_allowed; }
+
+control::bdot::Vec3T<float> to_vec3t(const math::Vec3f& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
 
 Adcs2App::Adcs2App(const BoardHardware& hw, const ModeHardware& mh)
     : clock_(hw.clock),
@@ -42,9 +53,16 @@ void Adcs2App::poll_at(TimeUs now) {
 void Adcs2App::control_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs2App*>(self);
   ++app->core_.counters().control_cycles;
-  app->est_.sample_gyro(now_us);  // 10 Hz gyro into the 1 Hz estimation (issue G)
   const ModeDecision d = app->modes_.decide();  // Table 3.11 for the present mode
-  app->chain_.set_enabled(d.detumble && app->detumble_permit_);
+  if (estimator_runs(d, app->modes_.mode())) app->est_.sample_gyro(now_us);  // 10 Hz gyro into the 1 Hz estimation (issue G)
+  const bool point = pointing_drives(d);
+  if (point) {
+    const auto& m = app->point_.dipole();  // zero while the pointing task has no valid command
+    app->chain_.set_external_dipole(to_vec3t(m.valid ? m.value : math::Vec3f(math::Vec3f::Zero())));
+  } else {
+    app->chain_.clear_external_dipole();
+  }
+  app->chain_.set_enabled((d.detumble || point) && app->detumble_permit_);
   // Raise the line one period before driving: ADCS1 reads it at its next control slot, so
   // the two boards never command the coils in the same period (§3.5.2, issue F acceptance).
   const bool held_before = app->arb_.held();
@@ -73,12 +91,15 @@ void Adcs2App::estimation_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs2App*>(self);
   ++app->core_.counters().slow_cycles;
   app->chain_.housekeeping(now_us);
-  app->est_.step(now_us, app->chain_.telemetry());  // issue G: SGP4/IGRF/Sun + Wahba/UKF
+  const ModeDecision d = app->modes_.decide();
+  const bool run = estimator_runs(d, app->modes_.mode());
+  if (run) app->est_.step(now_us, app->chain_.telemetry());  // issue G: SGP4/IGRF/Sun + Wahba/UKF
   if (app->est_.configured()) {
     const auto& e = app->est_.output();
-    app->rate_.valid = e.valid;
-    app->rate_.omega_mdps = e.valid ? std::int32_t(e.value.omega_BN_B.norm() * 57295.78f) : 0;
+    app->rate_.valid = run && e.valid;
+    app->rate_.omega_mdps = app->rate_.valid ? std::int32_t(e.value.omega_BN_B.norm() * 57295.78f) : 0;
   }
+  app->point_.step(now_us, pointing_drives(d) && run, app->modes_.config(), app->est_, app->chain_.telemetry());
   app->modes_.housekeeping(now_us);
 }
 

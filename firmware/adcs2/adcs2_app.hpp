@@ -7,7 +7,11 @@
 // Modes (F): the mode core (firmware/common/mode_core.hpp) decides per period what is sampled,
 // estimated and controlled (Table 3.11); ModeHardware::start = Detumble (default) or Boot.
 // set_detumble_enabled(false) keeps the coils off whatever the mode (bench flag).
-// Pointing (H) plugs in later.
+// Pointing (H): in POINTING (controller Advanced) PointingTask computes the dipole at 1 Hz from
+// the estimate and the reference point_ref; the control slot drives it through the chain.
+// Estimation runs when Table 3.11 says so, and also in DETUMBLE: the omega_hys1 guard of
+// the DETUMBLE -> POINTING transition (Table H.1) needs the rate, which only the estimator
+// has on ADCS2 (docs/POINTING.md "Firmware").
 #pragma once
 #include "drivers/hbridge/arbitration.hpp"
 #include "firmware/common/board_app.hpp"
@@ -16,6 +20,7 @@
 #include "firmware/common/mode_core.hpp"
 #include "firmware/common/null_hal.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
+#include "firmware/adcs2/pointing_task.hpp"
 
 namespace adcs::fw {
 
@@ -47,6 +52,9 @@ class Adcs2App {
   /// the 1 Hz slot (gyro sampled in the 10 Hz slot) once configured.
   EstimationTask& estimation() { return est_; }
   const EstimationTask& estimation() const { return est_; }
+  /// Pointing (issue H): configure() its gains/magnet; telemetry(), reference(), dipole().
+  PointingTask& pointing() { return point_; }
+  const PointingTask& pointing() const { return point_; }
 
  private:
   static void control_slot(void* self, TimeUs now_us);
@@ -59,6 +67,7 @@ class Adcs2App {
   ModeCore modes_;
   BoardApp core_;
   EstimationTask est_;
+  PointingTask point_;
   hal::Watchdog* watchdog_;
   bool detumble_permit_ = true;
   modes::RateInput rate_{};  //!< |ω| for the mode machine (estimator, issue G; invalid until then)

@@ -7,6 +7,8 @@ add_library(adcs_sim_runner STATIC
   mode_metrics.cpp
   detumble_metrics.cpp
   attitude_metrics.cpp
+  pointing_metrics.cpp
+  command_schedule.cpp
   csv_log.cpp
   runner.cpp
 )

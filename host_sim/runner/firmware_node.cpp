@@ -99,6 +99,10 @@ class Node final : public FirmwareNode {
     if constexpr (std::is_same_v<App, fw::Adcs2App>) return app_ ? &app_->estimation() : nullptr;
     return nullptr;
   }
+  const fw::PointingTask* pointing() const override {  // issue H (ADCS2 only)
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) return app_ ? &app_->pointing() : nullptr;
+    return nullptr;
+  }
   const std::vector<ModeTransition>& transitions() const override { return timeline_; }
   const std::vector<FdiRecord>& fdi_events() const override { return fdi_; }
   void reset(TimeUs t_us, modes::ResetCause cause) override {

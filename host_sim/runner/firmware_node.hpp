@@ -21,6 +21,7 @@
 #include "drivers/hbridge/hbridge.hpp"
 #include "firmware/common/detumble_chain.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
+#include "firmware/adcs2/pointing_task.hpp"
 #include "firmware/common/mode_core.hpp"
 #include "host_sim/devices/device_truth.hpp"
 #include "host_sim/devices/sim_actuators.hpp"
@@ -67,6 +68,8 @@ class FirmwareNode {
   virtual fw::ModeCore* mode_core() = 0;
   /// ADCS2 attitude estimation task (issue G); nullptr on ADCS1 or while unpowered.
   virtual fw::EstimationTask* estimation() { return nullptr; }
+  /// ADCS2 pointing task (issue H); nullptr on ADCS1 or while unpowered.
+  virtual const fw::PointingTask* pointing() const { return nullptr; }
   /// Transitions and resets since the start of the run, oldest first.
   virtual const std::vector<ModeTransition>& transitions() const = 0;
   /// FDI events (faults latched, magnetometer / driver switches) since the start of the run.

@@ -16,10 +16,12 @@
 #include "host_sim/env/environment_model.hpp"
 #include "host_sim/runner/csv_log.hpp"
 #include "host_sim/runner/attitude_metrics.hpp"
+#include "host_sim/runner/command_schedule.hpp"
 #include "host_sim/runner/detumble_metrics.hpp"
 #include "host_sim/runner/fault_injector.hpp"
 #include "host_sim/runner/firmware_node.hpp"
 #include "host_sim/runner/mode_metrics.hpp"
+#include "host_sim/runner/pointing_metrics.hpp"
 #include "host_sim/truth/disturbances.hpp"
 #include "host_sim/truth/rigid_body.hpp"
 
@@ -217,6 +219,8 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   FaultInjector faults(sc.faults, sc.boards);  // issue F: [[faults]] at t_s
   ModeMetrics mode_metrics;
   AttitudeMetrics attitude;  // issue G: ADCS2 estimation task vs truth
+  CommandSchedule commands(sc.commands);  // issue H: [[commands]] at t_s
+  PointingMetrics pointing;  // issue H: true attitude vs the ADCS2 reference in POINTING
   for (auto& n : nodes)
     if (fw::EstimationTask* e = n->estimation())
       if (!ok(configure_estimation(*e, n->board(), sc, envm))) throw std::runtime_error("estimation: TLE refused");
@@ -248,6 +252,7 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     math::Vec3d m_avg;
     double p_avg = 0.0;
     faults.apply(static_cast<TimeUs>(k) * kPeriodUs, nodes);
+    commands.apply(static_cast<TimeUs>(k) * kPeriodUs, nodes);
     stepper.run(k, x, es, tau_dist, tot, m_avg, p_avg);
     mode_metrics.update(nodes);
     detumble.update(t, dt, omega0, b0_B, p_avg,
@@ -256,6 +261,8 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     for (auto& n : nodes)
       if (const fw::EstimationTask* e = n->estimation()) {
         attitude.update(t + dt, x.q_BN, x.omega_BN_B, math::rotate(x.q_BN, es.env.sun_N), es.env.illumination, *e);
+        pointing.update(t + dt, dt, x.q_BN, x.omega_BN_B, es.env.illumination, p_avg,
+                        std::strcmp(n->mode(), "pointing") == 0, n->pointing(), e);
         break;
       }
 
@@ -303,6 +310,8 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   detumble.coil_current(tot.max_coil_current_A);
   detumble.write(j, t_end);
   if (attitude.any()) attitude.write(j);
+  if (pointing.any()) pointing.write(j);
+  if (!sc.commands.empty()) j["commands"] = commands.results();
   // firmware: time from which the first board's detumbled flag stayed set, null if not set
   const bool fw_done = !nodes.empty() && nodes.front()->telemetry().detumbled;
   j["fw_detumbled_time_s"] = fw_done ? nlohmann::ordered_json(tot.fw_settled_s) : nlohmann::ordered_json(nullptr);

@@ -1,5 +1,6 @@
 #include "host_sim/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "host_sim/scenario/dispersion.hpp"
@@ -159,6 +160,33 @@ void read_faults(TomlReader& r, const toml::table& root, Scenario& s) {
   }
 }
 
+void read_commands(TomlReader& r, const toml::table& root, Scenario& s) {
+  if (!r.has("commands")) return;
+  const toml::array* arr = root.at_path("commands").as_array();
+  if (arr == nullptr || (!arr->empty() && !arr->is_array_of_tables())) r.fail("commands", "expected [[commands]] tables");
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const std::string p = "commands[" + std::to_string(i) + "].";
+    Command c;
+    c.t_s = r.number(p + "t_s", 0.0);
+    c.name = r.string(p + "name", "");
+    c.args = r.string(p + "args", "");
+    c.value = r.number(p + "value", 0.0);
+    c.board = r.string(p + "board", "");
+    c.retry_until_s = r.number(p + "retry_until_s", c.t_s);
+    if (c.name == "mode") {
+      if (c.args != "pointing" && c.args != "detumble" && c.args != "standby" && c.args != "idle")
+        r.fail(p + "args", "expected pointing, detumble, standby or idle");
+    } else if (c.name == "point_ref") {
+      if (!(c.value >= 1.0 && c.value <= 6.0)) r.fail(p + "value", "expected 1..6");
+    } else {
+      r.fail(p + "name", "expected \"mode\" or \"point_ref\"");
+    }
+    if (!(c.t_s >= 0.0)) r.fail(p + "t_s", "must be >= 0");
+    s.commands.push_back(c);
+  }
+  std::stable_sort(s.commands.begin(), s.commands.end(), [](const Command& a, const Command& b) { return a.t_s < b.t_s; });
+}
+
 void read_outputs(TomlReader& r, Scenario& s) {
   s.out_dir = r.string("outputs.dir", s.out_dir);
   s.write_log = r.boolean("outputs.log", true);
@@ -204,6 +232,7 @@ Scenario load_scenario(const std::string& path, const LoadOptions& options) {
   read_initial(r, s);
   read_devices(r, s);
   read_faults(r, root, s);
+  read_commands(r, root, s);
   read_outputs(r, s);
   r.check_unknown();
   return s;

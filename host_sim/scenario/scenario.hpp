@@ -47,6 +47,19 @@ struct Fault {
   double value = 0.0;
 };
 
+/// One [[commands]] entry: a telecommand the runner applies to the board(s) at t_s through
+/// the same ModeCore entry points the telecommand dispatcher uses (docs/SCENARIOS.md):
+///   name "mode"       args = "pointing" | "detumble" | "standby" | "idle"  (ModeCore::request)
+///   name "point_ref"  value = 1..6 (ADCS2_POINT_REF, ModeCore::apply_config)
+struct Command {
+  double t_s = 0.0;     //!< [s] board time of the command
+  std::string name;
+  std::string args;
+  double value = 0.0;
+  std::string board;    //!< "adcs1" | "adcs2" | "" (every board)
+  double retry_until_s = 0.0;  //!< [s] a rejected command is re-sent every 10 s until then
+};
+
 /// One [[dispersions]] entry.
 struct Dispersion {
   std::string key;      //!< dotted scenario key it perturbs
@@ -74,6 +87,7 @@ struct Scenario {
   SensorErrors sensors;
   ActuatorErrors actuators;
   std::vector<Fault> faults;
+  std::vector<Command> commands;  //!< [[commands]], time ordered
   bool detumble_enabled = true;   //!< firmware detumble mode flag (the apps' default: on)
   std::string start_mode = "detumble";  //!< firmware.start_mode: "detumble" (bench) | "boot" (cold boot, issue F)
   BdotPreset bdot_preset = BdotPreset::kDesigned;

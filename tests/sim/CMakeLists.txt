@@ -22,3 +22,6 @@ target_include_directories(sim_estimation_test PRIVATE ${PROJECT_SOURCE_DIR})
 # Issue F: coil FDI on ADCS1 (open / shorted coil during detumbling) through the runner.
 adcs_unit_test(sim_fdi_test SOURCES sim_fdi_test.cpp LIBS adcs_sim_runner)
 target_include_directories(sim_fdi_test PRIVATE ${PROJECT_SOURCE_DIR})
+# Issue H: pointing on ADCS2 with the estimator in the loop through the runner in-process.
+adcs_unit_test(pointing_sim_test SOURCES pointing_test.cpp LIBS adcs_sim_runner)
+target_include_directories(pointing_sim_test PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,125 @@
+#include "firmware/adcs2/pointing_task.hpp"
+
+#include <cmath>
+
+#include "control/pointing/inertial_hold.hpp"
+#include "control/pointing/nadir.hpp"
+
+namespace adcs::fw {
+namespace cp = control::pointing;
+
+namespace {
+
+constexpr float kE7ToRad = 1.745329252e-9F;   //!< [rad per 1e-7 deg]
+constexpr float kMaskRad = 0.174532925F;      //!< [rad] 10° elevation mask (issue H acceptance)
+constexpr float kQ15 = 1.0F / 32767.0F;
+
+/// User slot q_RN from Q15 (Table H.2 ref 5/6); a zero slot stays non-unit (invalid reference).
+math::Quatf slot_quaternion(const std::int16_t (&q)[4]) {
+  math::Quatf r{float(q[0]) * kQ15, float(q[1]) * kQ15, float(q[2]) * kQ15, float(q[3]) * kQ15};
+  return r.norm() > 0.5F ? math::normalized(r) : r;
+}
+
+}  // namespace
+
+PointingTask::PointingTask() : cfg_(cp::PointingConfig::designed()) {
+  // Sun pointing: the −z face (patch-antenna side, away from the camera) at the Sun, +x_B
+  // towards the orbit normal (docs/POINTING.md "Firmware").
+  (void)sun_.configure(cp::Vec3f(0.0F, 0.0F, -1.0F), cp::Vec3f(1.0F, 0.0F, 0.0F));
+}
+
+Status PointingTask::configure(const cp::PointingConfig& cfg) {
+  const Status s = cp::validate(cfg);
+  if (ok(s)) cfg_ = cfg;
+  return s;
+}
+
+void PointingTask::update_sites(const modes::ConfigParams& p) {
+  for (int i = 0; i < 2; ++i) {
+    if (site_ok_[i] && site_lat_e7_[i] == p.ref_lat_e7[i] && site_lon_e7_[i] == p.ref_lon_e7[i]) continue;
+    cp::GroundSite g;
+    g.lat_rad = float(p.ref_lat_e7[i]) * kE7ToRad;
+    g.lon_rad = float(p.ref_lon_e7[i]) * kE7ToRad;
+    g.mask_rad = kMaskRad;
+    site_ok_[i] = ok(site_[i].configure(g));
+    site_lat_e7_[i] = p.ref_lat_e7[i];
+    site_lon_e7_[i] = p.ref_lon_e7[i];
+  }
+}
+
+cp::StampedReference PointingTask::select(std::uint8_t id, const modes::ConfigParams& p, const cp::NavInput& nav) {
+  switch (id) {
+    case 1:
+    case 2: {
+      const int i = id - 1;
+      if (!site_ok_[i]) return cp::StampedReference{};
+      const cp::StampedReference r = site_[i].evaluate(nav);
+      tm_.elevation_rad = r.value.elevation_rad;
+      return r;
+    }
+    case 3: return cp::nadir_reference(nav);
+    case 4: return sun_.evaluate(nav);
+    case 5:
+    case 6: return cp::inertial_hold_reference(slot_quaternion(p.ref_q15[id - 5]), nav.t_us);
+    default: return cp::StampedReference{};
+  }
+}
+
+void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& params, const EstimationTask& est,
+                        const DetumbleTelemetry& mag) {
+  ++tm_.steps;
+  out_ = cp::PointingOutput{};
+  out_.m_B.t_us = now_us;
+  tm_.point_ref = params.point_ref;
+  tm_.saturated_axes = 0;
+  if (!active) {
+    tm_.state = PointState::Inactive;
+    return;
+  }
+  const Stamped<AttitudeEstimate>& e = est.output();
+  if (!est.models_valid()) {
+    tm_.state = PointState::NoOrbit;
+    return;
+  }
+  if (!e.valid) {
+    tm_.state = PointState::NoEstimate;
+    return;
+  }
+  update_sites(params);
+  cp::NavInput nav;
+  nav.r_N_km = est.model_r_N_km();
+  nav.v_N_km_s = est.model_v_N_km_s();
+  nav.gmst_rad = est.model_gmst_rad();
+  nav.sun_N = est.model_sun_N();
+  nav.sun_valid = true;  // the ephemeris is valid whenever the models are; eclipse does not matter here
+  nav.t_us = now_us;
+  nav.valid = true;
+  ref_ = select(params.point_ref, params, nav);
+  if (!ref_.valid) {
+    tm_.state = PointState::NoReference;
+    return;
+  }
+  cp::PointingInput in;
+  in.q_BN = e.value.q_BN;
+  in.omega_BN_B = e.value.omega_BN_B;
+  // Field in B: the voted measurement minus the estimated magnetometer bias while fresh,
+  // otherwise the onboard model rotated by the estimate.
+  const EstimationTelemetry& et = est.telemetry();
+  if (mag.b_valid) {
+    const math::Vec3f b_nT(float(mag.b_B_nT[0]), float(mag.b_B_nT[1]), float(mag.b_B_nT[2]));
+    in.b_B_uT = (b_nT - et.mag_bias_B_nT) * 1e-3F;
+  } else {
+    in.b_B_uT = math::rotate(e.value.q_BN, est.model_field_N_nT()) * 1e-3F;
+  }
+  in.r_N_km = nav.r_N_km;
+  in.r_valid = true;
+  in.t_us = now_us;
+  in.valid = true;
+  out_ = cp::pointing_step(cfg_, in, ref_);
+  tm_.error_rad = out_.error_rad;
+  tm_.saturated_axes = out_.saturated_axes;
+  tm_.state = out_.m_B.valid ? PointState::Active : PointState::NoField;
+  if (out_.m_B.valid) ++tm_.active_steps;
+}
+
+}  // namespace adcs::fw

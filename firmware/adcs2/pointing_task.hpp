@@ -1,0 +1,82 @@
+// ADCS2 pointing task (issue H, docs/POINTING.md "Firmware"), run from Adcs2App:
+//   1 Hz (estimation slot, after EstimationTask::step): reference selected by the config
+//        parameter point_ref (Table H.2 ADCS2_POINT_REF: 1 Nuuk, 2 Aalborg = ground-station
+//        tracking at ref_lat/ref_lon with a 10° mask, 3 Earth centre = nadir / orbit frame,
+//        4 Sun, 5/6 the user slots ref_q15 as inertial holds), re-read every step so a
+//        POINT_REF / parameter telecommand takes effect within a second; the projected-PD law
+//        (control/pointing/controller.hpp) on the estimate q_BN, omega_BN_B, the measured field
+//        (minus the estimated magnetometer bias) and the onboard orbit → coil dipole.
+//   10 Hz (control slot): the app hands dipole() to the detumble chain's scaling / PWM /
+//        measurement-window path (DetumbleChain::set_external_dipole) while in POINTING.
+// Invalid estimate, orbit, field or reference: dipole invalid (the chain drives zero) and
+// telemetry().state says why. Rate growth: the app feeds |omega| to the mode machine, whose
+// omega_hys2 guard (modes/mode_machine.cpp step_rates) leaves POINTING for DETUMBLE.
+#pragma once
+#include <cstdint>
+
+#include "common/core/stamped.hpp"
+#include "common/core/status.hpp"
+#include "control/pointing/controller.hpp"
+#include "control/pointing/ground_station.hpp"
+#include "control/pointing/reference.hpp"
+#include "control/pointing/sun_pointing.hpp"
+#include "firmware/adcs2/estimation_task.hpp"
+#include "firmware/common/detumble_chain.hpp"
+#include "modes/adcs_params.hpp"
+
+namespace adcs::fw {
+
+/// Why the pointing task commands (or does not command) a dipole (telemetry).
+enum class PointState : std::uint8_t {
+  Inactive = 0,  //!< not in POINTING
+  NoEstimate,    //!< attitude estimate invalid (UKF not running)
+  NoOrbit,       //!< onboard orbit / time models invalid (no TLE, SGP4 error)
+  NoReference,   //!< reference undefined (site below the mask, Sun unknown, bad q slot, bad id)
+  NoField,       //!< no usable field (|b| below b_min)
+  Active,        //!< dipole commanded
+};
+
+struct PointingTelemetry {
+  PointState state = PointState::Inactive;
+  std::uint8_t point_ref = 0;              //!< reference id used in the last step
+  float error_rad = 0.0F;                  //!< [rad] estimated pointing error (estimate vs reference)
+  float elevation_rad = 0.0F;              //!< [rad] ground-station refs: elevation of the satellite
+  std::uint8_t saturated_axes = 0;         //!< bit i: coil axis i at its limit
+  std::uint32_t steps = 0, active_steps = 0;
+};
+
+class PointingTask {
+ public:
+  PointingTask();
+  /// Controller gains, inertia, magnet and limits (default PointingConfig::designed()).
+  [[nodiscard]] Status configure(const control::pointing::PointingConfig& cfg);
+  const control::pointing::PointingConfig& config() const { return cfg_; }
+
+  /// 1 Hz: active = the mode decision's controller is Advanced (POINTING) and the coils may
+  /// be driven. Reads the reference id and sites from params each call.
+  void step(TimeUs now_us, bool active, const modes::ConfigParams& params, const EstimationTask& est,
+            const DetumbleTelemetry& mag);
+
+  /// Coil dipole [A m²] (on-time value, within m_max); valid=false: drive zero.
+  const Stamped<control::pointing::Vec3f>& dipole() const { return out_.m_B; }
+  /// The reference of the last step (q_RN, omega_RN_R, validity) — simulator metrics.
+  const control::pointing::StampedReference& reference() const { return ref_; }
+  const control::pointing::PointingOutput& output() const { return out_; }
+  const PointingTelemetry& telemetry() const { return tm_; }
+
+ private:
+  control::pointing::StampedReference select(std::uint8_t id, const modes::ConfigParams& p,
+                                             const control::pointing::NavInput& nav);
+  void update_sites(const modes::ConfigParams& p);
+
+  control::pointing::PointingConfig cfg_{};
+  control::pointing::GroundStationReference site_[2]{};
+  std::int32_t site_lat_e7_[2] = {0, 0}, site_lon_e7_[2] = {0, 0};
+  bool site_ok_[2] = {false, false};
+  control::pointing::SunPointingReference sun_{};
+  control::pointing::StampedReference ref_{};
+  control::pointing::PointingOutput out_{};
+  PointingTelemetry tm_{};
+};
+
+}  // namespace adcs::fw

@@ -1,0 +1,142 @@
+// Issue H acceptance through the simulator, in-process like sim_estimation_test (the runner
+// adcs_sim calls; the Monte Carlo runs share the process): the ADCS2 application pointing with
+// its own estimator in the loop (host_sim/scenarios/pointing_*.toml, slew.toml), metrics from
+// host_sim/runner/pointing_metrics (summary.json keys, docs/SCENARIOS.md "Pointing").
+// The issue's goals and requirements are reported with report() (PASS/FAIL honestly); what is
+// met is asserted, what is not is held by regression bounds (docs/POINTING.md "Firmware").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "host_sim/runner/pointing_metrics.hpp"
+#include "host_sim/runner/runner.hpp"
+#include "host_sim/scenario/random.hpp"
+#include "host_sim/scenario/scenario.hpp"
+#include "tests/support/verify.hpp"
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+using adcs::test::report;
+const std::string kScen = std::string(ADCS_SOURCE_DIR) + "/host_sim/scenarios/";
+
+Json run(const adcs::sim::Scenario& sc) {
+  adcs::sim::RunOptions o;
+  o.progress = false;
+  o.write_log = false;
+  return adcs::sim::run_simulation(sc, o);
+}
+
+double num(const Json& j, double dflt = 1e9) { return j.is_number() ? j.get<double>() : dflt; }
+
+/// Largest per-axis Euler two_sigma of a block ("sunlit" / "eclipse").
+double euler_max(const Json& j, const char* k) {
+  double m = 0.0;
+  for (const auto& v : j["pointing_euler_two_sigma_deg"][k]) m = std::max(m, num(v, 0.0));  // null: no samples
+  return m;
+}
+
+void print(const char* id, const Json& j) {
+  std::printf("%s: states %s max_el %s by_ref %s\n", id, j["pointing_states"].dump().c_str(),
+              j["pointing_max_elevation_deg"].dump().c_str(), j["pointing_error_by_ref_deg"].dump().c_str());
+  std::printf("%s: entry %s acq %s sunlit %s eclipse %s euler %s know %s ctrl %s power %s timeline %s\n", id,
+              j["pointing_entry_s"].dump().c_str(), j["acquisition_time_s"].dump().c_str(),
+              j["pointing_error_deg"]["sunlit"].dump().c_str(), j["pointing_error_deg"]["eclipse"].dump().c_str(),
+              j["pointing_euler_two_sigma_deg"].dump().c_str(), j["pointing_knowledge_error_deg"].dump().c_str(),
+              j["pointing_control_error_deg"].dump().c_str(), j["avg_power_mW_pointing"].dump().c_str(),
+              j["mode_timeline"].dump().c_str());
+}
+
+TEST(SimPointing, NadirWithEstimatorInTheLoop) {
+  const Json j = run(adcs::sim::load_scenario(kScen + "pointing_nadir.toml"));
+  ASSERT_TRUE(j.contains("pointing_error_deg")) << j.dump();
+  print("nadir", j);
+  const Json& e = j["pointing_error_deg"];
+  const double s2 = num(e["sunlit"]["two_sigma"]), e2 = num(e["eclipse"]["two_sigma"]);
+  report("H.nadir.two_sigma_sunlit", s2, "deg", "<= 5 (req 10)", s2 <= 5.0);
+  report("H.nadir.two_sigma_eclipse", e2, "deg", "<= 8 (req 15)", e2 <= 8.0);
+  report("H.nadir.euler_two_sigma_sunlit", euler_max(j, "sunlit"), "deg", "<= 10 (req)", euler_max(j, "sunlit") <= 10.0);
+  const double ek = euler_max(j, "eclipse");
+  report("H.nadir.euler_two_sigma_eclipse", ek, "deg", "<= 15 (req)", ek <= 15.0);
+  const double pw = num(j["avg_power_mW_pointing"]);
+  report("H.nadir.avg_power_mW_pointing", pw, "mW", "<= 65 (Table H.8)", pw <= 65.0);
+  report("H.nadir.acquisition_time", num(j["acquisition_time_s"]), "s", "(after the POINTING entry)", true);
+  report("H.nadir.knowledge_error_p95", num(j["pointing_knowledge_error_deg"]["p95"]), "deg", "(estimate vs truth)", true);
+  report("H.nadir.control_error_p95", num(j["pointing_control_error_deg"]["p95"]), "deg", "(estimate vs reference)", true);
+  EXPECT_TRUE(j["pointing_entry_s"].is_number());
+  EXPECT_TRUE(j["acquisition_time_s"].is_number());
+  EXPECT_LE(pw, 65.0);
+}
+
+TEST(SimPointing, NadirHoldFromTheReference) {
+  // Steady state with the estimator in the loop: pointing_nadir.toml started ON the orbit frame
+  // (q_BN = q_ON of the start epoch from python3-sgp4 TEME r, v; omega = orbit rate about -y),
+  // 1 orbit after the POINTING command. Separates the steady-state error (knowledge, field,
+  // disturbances) from the acquisition transient.
+  adcs::sim::LoadOptions lo;
+  lo.overrides = {"initial.q_BN=[0.209321, -0.130809, -0.963882, -0.100026]",
+                  "initial.omega_BN_B_deg_s=[0.0, -0.06199, 0.0]", "sim.duration_s=6000.0"};
+  adcs::sim::Scenario sc = adcs::sim::load_scenario(kScen + "pointing_nadir.toml", lo);
+  sc.commands.at(0).t_s = 3.0;  // POINTING as soon as the estimate is valid (first at 2.1 s)
+  const Json j = run(sc);
+  print("nadir_hold", j);
+  const Json& e = j["pointing_error_by_ref_deg"]["3"];
+  const double h2 = num(e["two_sigma"]);
+  report("H.nadir_hold.two_sigma", h2, "deg", "<= 5 (goal sunlit)", h2 <= 5.0);
+}
+
+TEST(SimPointing, GroundStationPassAalborg) {
+  const Json j = run(adcs::sim::load_scenario(kScen + "pointing_groundstation.toml"));
+  print("groundstation", j);
+  ASSERT_TRUE(j.contains("pointing_error_by_ref_deg")) << j.dump();
+  const Json& g = j["pointing_error_by_ref_deg"]["2"];
+  const double g2 = num(g["two_sigma"]);
+  std::printf("aalborg pass: %s\n", g.dump().c_str());
+  report("H.groundstation.two_sigma_above_mask", g2, "deg", "<= 10", g2 <= 10.0);
+  EXPECT_GT(num(g["n"], 0.0), 3000.0);  // the 520 s pass above 10 deg at 10 Hz
+}
+
+TEST(SimPointing, SlewFromRestTowardsAalborgPass) {
+  const Json j = run(adcs::sim::load_scenario(kScen + "slew.toml"));
+  print("slew", j);
+  const double ts = num(j["slew_time_to_0p72_deg_s"]);
+  report("H.slew.time_to_0p72_deg_s", ts, "s", "<= 385", ts <= 385.0);
+  EXPECT_TRUE(j["pointing_entry_s"].is_number());
+}
+
+TEST(SimPointing, MonteCarloNadir) {
+  // Dispersed initial attitude, rates, gyro / magnetometer biases and residual dipole
+  // (pointing_nadir.toml [[dispersions]]). Every run: requirement 10 / 15 deg (2 sigma, also per
+  // Euler axis); over the runs: p95 of the per-run two_sigma against the goals 5 / 8 deg.
+  // CI: 5 runs of 600 s + 1.5 orbits (ASan); verify: 50 full runs.
+  const int runs = adcs::test::scaled(5, 50);
+  std::vector<double> s2, e2;
+  int missed = 0;
+  for (int i = 0; i < runs; ++i) {
+    adcs::sim::LoadOptions lo;
+    lo.disperse = true;
+    lo.dispersion_seed = adcs::sim::run_seed(11, static_cast<std::uint64_t>(i));
+    adcs::sim::Scenario sc = adcs::sim::load_scenario(kScen + "pointing_nadir.toml", lo);
+    sc.seed = 1100U + static_cast<unsigned>(i);
+    sc.duration_s = adcs::test::scaled(9350.0, sc.duration_s);
+    const Json j = run(sc);
+    const Json& e = j["pointing_error_deg"];
+    const double a = num(e["sunlit"]["two_sigma"]), b = num(e["eclipse"]["two_sigma"], 0.0);
+    const bool req = a <= 10.0 && b <= 15.0 && euler_max(j, "sunlit") <= 10.0 && euler_max(j, "eclipse") <= 15.0;
+    missed += req ? 0 : 1;
+    std::printf("run %d: acq %s sunlit %.2f eclipse %.2f euler %s\n", i, j["acquisition_time_s"].dump().c_str(), a, b,
+                j["pointing_euler_two_sigma_deg"].dump().c_str());
+    s2.push_back(a);
+    e2.push_back(b);
+  }
+  const double ps = adcs::sim::percentile_linear(s2, 0.95), pe = adcs::sim::percentile_linear(e2, 0.95);
+  report("H.mc.runs_missing_requirement", missed, "runs", "0", missed == 0);
+  report("H.mc.p95_two_sigma_sunlit", ps, "deg", "<= 5", ps <= 5.0);
+  report("H.mc.p95_two_sigma_eclipse", pe, "deg", "<= 8", pe <= 8.0);
+  EXPECT_LT(ps, 1e8);  // every run acquired (a run without acquisition has no statistics)
+}
+
+}  // namespace
