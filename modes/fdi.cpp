@@ -181,6 +181,13 @@ void Supervisor::coil_trial(int driver, const CoilTrial& t) {
   }
 }
 
+void Supervisor::latch_coil(int driver, CoilFault f) {
+  if (driver < 0 || driver >= kDrivers || f == CoilFault::None || coil_[driver].fault() != CoilFault::None) return;
+  coil_[driver].latch(f);
+  push(FdiEventKind::CoilFault, driver, static_cast<int>(f));
+  select();
+}
+
 void Supervisor::ground_disable(int driver) {
   if (driver < 0 || driver >= kDrivers) return;
   inhibited_[driver] = true;

@@ -105,6 +105,10 @@ class CoilMonitor {
   /// One trial; returns the latched fault (None until fail_limit consecutive failures).
   CoilFault trial(const CoilTrial& t);
   CoilFault fault() const { return fault_; }
+  /// Latches f at once (a failed DIAGNOSTICS actuator check); None is ignored.
+  void latch(CoilFault f) {
+    if (fault_ == CoilFault::None) fault_ = f;
+  }
   void clear() {
     fault_ = CoilFault::None;
     fails_ = 0;
@@ -148,6 +152,8 @@ class Supervisor {
   void mag_sample(int unit, bool read_ok, const std::int32_t b_nT[3]);
   void gyro_sample(bool read_ok, const std::int32_t w_mdps[3]);
   void coil_trial(int driver, const CoilTrial& t);
+  /// DIAGNOSTICS actuator check failed for driver 0..8: latch f now (event, working set).
+  void latch_coil(int driver, CoilFault f);
 
   /// Table H.1 ADCS2_DIS_DRIVER / ADCS2_EN_DRIVER (driver 0..8): inhibit (never used), or
   /// clear the fault latch and the inhibit and force the driver into the working set (the

@@ -37,11 +37,11 @@ void Adcs1App::control_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs1App*>(self);
   ++app->core_.counters().control_cycles;
   const ModeDecision d = app->modes_.decide();  // Table 3.11 for the present mode
-  app->chain_.set_enabled(d.detumble && app->detumble_permit_);
+  app->chain_.set_enabled((d.detumble || d.coil_test) && app->detumble_permit_);
   if (d.sample_mag) {
     app->chain_.set_unit_mask(d.mag_unit_mask);
     app->chain_.set_driver_mask(d.coil_driver_mask);
-    app->chain_.set_probe(d.coil_probe);
+    app->chain_.set_probe(d.coil_probe || d.coil_test, d.coil_test);
     app->chain_.control(now_us, app->arb_.actuators_free());
     app->modes_.mag_samples(app->chain_.unit_sample(0), app->chain_.unit_sample(1), app->chain_.lsb_nT());
     drivers::CoilProbe probe{};

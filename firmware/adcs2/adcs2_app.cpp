@@ -62,7 +62,7 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
   } else {
     app->chain_.clear_external_dipole();
   }
-  app->chain_.set_enabled((d.detumble || point) && app->detumble_permit_);
+  app->chain_.set_enabled((d.detumble || d.coil_test || point) && app->detumble_permit_);
   // Raise the line one period before driving: ADCS1 reads it at its next control slot, so
   // the two boards never command the coils in the same period (§3.5.2, issue F acceptance).
   const bool held_before = app->arb_.held();
@@ -72,7 +72,7 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
   if (d.sample_mag) {
     app->chain_.set_unit_mask(d.mag_unit_mask);
     app->chain_.set_driver_mask(d.coil_driver_mask);
-    app->chain_.set_probe(d.coil_probe);
+    app->chain_.set_probe(d.coil_probe || d.coil_test, d.coil_test);
     app->chain_.control(now_us, held_before);
     app->modes_.mag_samples(app->chain_.unit_sample(0), app->chain_.unit_sample(1), app->chain_.lsb_nT());
     drivers::CoilProbe probe{};

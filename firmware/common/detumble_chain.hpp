@@ -88,7 +88,12 @@ class DetumbleChain {
   /// driver of the mask, in turn, is driven alone at the probe voltage and both magnetometers
   /// are sampled once in the on-time; take_probe() then returns the result after the
   /// following control(). Only periods in which the chain drives (enabled, allowed).
-  void set_probe(bool on) { probe_on_ = on; }
+  /// all = the DIAGNOSTICS actuator check: every driver in turn (mask ignored), a probe every
+  /// kTestEvery periods, nothing driven in between.
+  void set_probe(bool on, bool all = false) {
+    probe_on_ = on;
+    probe_all_ = on && all;
+  }
   /// The latest completed probe (once), false if none.
   bool take_probe(drivers::CoilProbe& out) {
     if (!probe_ready_) return false;
@@ -112,6 +117,9 @@ class DetumbleChain {
   }
 
   static constexpr std::uint8_t kProbeEvery = 10;     //!< [periods] one probe per second
+  static constexpr std::uint8_t kTestEvery = 2;       //!< [periods] DIAGNOSTICS: probe, quiet, ...
+  static constexpr std::uint32_t kIronProbeOnUs = 40000;     //!< [us] iron-core probe on-time
+  static constexpr std::uint32_t kIronProbeQuietUs = 40000;  //!< [us] then 7 τ before the window
   static constexpr TimeUs kProbeFirstUs = 20000;      //!< [us] earliest sample after t_a (coil settled)
   static constexpr TimeUs kProbeFetchUs = 2000;       //!< [us] request -> read (datasheet: 1 ms)
   static constexpr TimeUs kProbeSpanUs = 100000;      //!< [us] window to window (one period)
@@ -149,7 +157,10 @@ class DetumbleChain {
     out_ = bdot_.step(s, v.valid ? v.t_us : now_us);
     const control::bdot::CoilCommand cmd = scale_masked(ext_ ? ext_m_B_ : out_.m_B.value);
     drivers::CoilDrive d = drivers::to_drive(cmd);
-    if (probe_on_ && allowed && tm_.enabled && ++probe_wait_ >= kProbeEvery) start_probe(d, cmd, now_us);
+    if (probe_all_) d.driver_enable_mask = 0;  // actuator check: only the probes drive
+    if (probe_on_ && allowed && tm_.enabled && ++probe_wait_ >= (probe_all_ ? kTestEvery : kProbeEvery)) {
+      start_probe(d, cmd, now_us);
+    }
     if (!tm_.enabled) {
       d.driver_enable_mask = 0;  // keep the period and window, drive nothing
     }
@@ -189,9 +200,10 @@ class DetumbleChain {
   void start_probe(drivers::CoilDrive& d, const control::bdot::CoilCommand& cmd, TimeUs now_us) {
     probe_wait_ = 0;
     int drv = -1;
+    const std::uint16_t pool = probe_all_ ? drivers::kAllDriversMask : driver_mask_;
     for (int n = 0; n < drivers::kCoilDrivers && drv < 0; ++n) {
       const int c = (probe_next_ + n) % drivers::kCoilDrivers;
-      if (((driver_mask_ >> c) & 1U) != 0) drv = c;
+      if (((pool >> c) & 1U) != 0) drv = c;
     }
     if (drv < 0) return;
     probe_next_ = static_cast<std::uint8_t>((drv + 1) % drivers::kCoilDrivers);
@@ -201,6 +213,11 @@ class DetumbleChain {
     for (int i = 0; i < drivers::kCoilAxes; ++i) d.duty_per_10k[i] = 5000;
     d.duty_per_10k[axis] = static_cast<std::uint16_t>(5000 + mv);  // 1000 per V (scaling.hpp)
     d.driver_enable_mask = static_cast<std::uint16_t>(1U << drv);
+    if (drv >= 6 && d.on_time_us > kIronProbeOnUs) {  // iron core: τ = 5.6 ms, quiet window after 7 τ
+      d.on_time_us = kIronProbeOnUs;
+      d.measure_start_us = kIronProbeOnUs + kIronProbeQuietUs;
+      d.measure_window_us = d.period_us - d.measure_start_us;
+    }
     pr_ = ProbeRun{};
     pr_.active = true;
     pr_.t_a_us = now_us;
@@ -317,6 +334,7 @@ class DetumbleChain {
     drivers::MagCounts on[kMagUnits]{};  //!< on-time samples
   };
   bool probe_on_ = false;
+  bool probe_all_ = false;
   bool probe_ready_ = false;
   std::uint8_t probe_wait_ = 0;
   std::uint8_t probe_next_ = 0;

@@ -101,6 +101,7 @@ ModeDecision ModeCore::decide() const {
   }
   d.coil_driver_mask = sup_.driver_mask();
   d.coil_probe = start_ == StartMode::Boot && d.detumble && machine_.mode() == modes::Mode::Detumble;
+  d.coil_test = start_ == StartMode::Boot && machine_.mode() == modes::Mode::Diagnostics && d.actuators_allowed;
   return d;
 }
 
@@ -131,16 +132,40 @@ void ModeCore::coil_probe(const drivers::CoilProbe& p, std::int32_t lsb_nT) {
     for (int i = 0; i < 3; ++i) meas[n][i] = p.dB_counts[u][i] * lsb_nT;
     ++n;
   }
-  if (n > 0) sup_.coil_trial(p.driver - 1, t);
+  if (n == 0) return;
+  if (machine_.mode() == modes::Mode::Diagnostics) diag_coil_check(p.driver - 1, t);
+  else sup_.coil_trial(p.driver - 1, t);
+}
+
+void ModeCore::diag_coil_check(int driver, const modes::CoilTrial& t) {
+  std::int64_t e2 = 0, dot = 0;
+  for (int i = 0; i < 3; ++i) {
+    e2 += std::int64_t{t.expected_dB[i]} * t.expected_dB[i] + std::int64_t{t.expected2_dB[i]} * t.expected2_dB[i];
+    dot += std::int64_t{t.measured_dB[i]} * t.expected_dB[i] + std::int64_t{t.measured2_dB[i]} * t.expected2_dB[i];
+  }
+  const auto bit = static_cast<std::uint16_t>(1U << driver);
+  if (diag_probes_ < 0xFF) ++diag_probes_;
+  if (e2 == 0 || ((diag_pass_ | diag_fail_) & bit) != 0) return;
+  if (dot * 100 >= e2 * kDiagRatioMinPct && dot * 100 <= e2 * kDiagRatioMaxPct) {
+    diag_pass_ = static_cast<std::uint16_t>(diag_pass_ | bit);
+  } else if (++diag_fails_[driver] >= kDiagCoilFails) {
+    diag_fail_ = static_cast<std::uint16_t>(diag_fail_ | bit);
+    sup_.latch_coil(driver, modes::CoilFault::NoField);
+  }
 }
 
 modes::DiagResult ModeCore::diagnostics_verdict() {
   if (diag_periods_ < kDiagSamples) return modes::DiagResult::Pending;
+  const bool coils_done = (diag_pass_ | diag_fail_) == 0x01FF;  // all nine drivers checked
+  // The coil check is waited for (up to kDiagMaxSamples) only while probes arrive: a board whose
+  // coils are held by the other one (arbitration) or without a chain does not wait.
+  if (diag_probes_ > 0 && !coils_done && diag_periods_ < kDiagMaxSamples) return modes::DiagResult::Pending;
   const std::uint8_t f = sup_.faults();
   if ((f & (modes::kFaultNoMagnetometer | modes::kFaultNoActuators)) != 0) return modes::DiagResult::FailNoWorkingSet;
   for (int u = 0; u < modes::kMagUnits; ++u) {
     if (sup_.mag_fault(u) != modes::SensorFault::None) return modes::DiagResult::Recovered;
   }
+  if (diag_fail_ != 0) return modes::DiagResult::Recovered;
   return modes::DiagResult::Pass;
 }
 
@@ -206,6 +231,10 @@ void ModeCore::drain(std::uint64_t t_ms) {
     }
     reset_supervisor();
     diag_periods_ = 0;
+    diag_pass_ = 0;
+    diag_fail_ = 0;
+    diag_probes_ = 0;
+    for (std::uint8_t& f : diag_fails_) f = 0;
     fed_since_entry_ = false;
   }
   if (now != last_mode_ && !machine_.activities().sensors) fed_since_entry_ = false;

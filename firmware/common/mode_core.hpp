@@ -65,6 +65,9 @@ struct ModeDecision {
   std::uint16_t coil_driver_mask = 0x007;
   /// Coil FDI probes run (DetumbleChain::set_probe): flight start (Boot) in DETUMBLE.
   bool coil_probe = false;
+  /// DIAGNOSTICS actuator check (flight start, actuators allowed): the chain probes every
+  /// driver in turn and drives nothing else (DetumbleChain::set_probe(true, true)).
+  bool coil_test = false;
 };
 
 /// One logged machine or FDI event with the board time.
@@ -107,6 +110,10 @@ class ModeCore {
   static constexpr std::uint32_t kDiagSamples = 30;       //!< [periods] 3 s sensor check
   static constexpr std::uint8_t kDiagRetries = 3;
   static constexpr std::uint32_t kDiagRetryGapMs = 60000;  //!< [ms]
+  static constexpr std::uint32_t kDiagMaxSamples = 60;     //!< [periods] coil check deadline (6 s)
+  static constexpr std::uint8_t kDiagCoilFails = 2;        //!< failed checks that latch a driver
+  static constexpr std::int64_t kDiagRatioMinPct = 30;     //!< [%] measured / expected signature
+  static constexpr std::int64_t kDiagRatioMaxPct = 300;
   using Log = modes::EventQueue<ModeLogEntry, kLogCapacity>;
 
   ModeCore(modes::Board board, const ModeHardware& mh);
@@ -154,6 +161,10 @@ class ModeCore {
   modes::Supervisor& supervisor() { return sup_; }
   const modes::ModePersist& persist() const { return machine_.persist(); }  //!< boot count, reset cause
   const ModeCounters& counters() const { return counters_; }
+  /// Last DIAGNOSTICS actuator check, bit d-1 = driver d: field change of the right sign and
+  /// 30..300 % of the calibrated signature / failed kDiagCoilFails times (latched) / not run.
+  std::uint16_t diag_coil_pass() const { return diag_pass_; }
+  std::uint16_t diag_coil_fail() const { return diag_fail_; }
   Status init_status() const { return init_status_; }
   /// Transitions, telecommand results and FDI events, oldest first (telemetry / log drains it).
   Log& log() { return log_; }
@@ -166,6 +177,7 @@ class ModeCore {
   void write_persist();
   void maybe_retry(std::uint64_t t_ms);
   void reset_supervisor();
+  void diag_coil_check(int driver, const modes::CoilTrial& t);
 
   modes::Board board_;
   StartMode start_;
@@ -180,6 +192,10 @@ class ModeCore {
   bool fed_since_entry_ = false;
   std::uint8_t retries_ = 0;
   std::uint64_t last_retry_ms_ = 0;
+  std::uint16_t diag_pass_ = 0;
+  std::uint16_t diag_fail_ = 0;
+  std::uint8_t diag_fails_[modes::kDrivers]{};
+  std::uint8_t diag_probes_ = 0;  //!< probe results in this DIAGNOSTICS (saturating)
   std::uint16_t override_on_ = 0;   //!< bit d-1: ADCS2_EN_DRIVER d in force
   std::uint16_t override_off_ = 0;  //!< bit d-1: ADCS2_DIS_DRIVER d in force
   Status init_status_ = Status::Ok;

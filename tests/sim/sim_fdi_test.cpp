@@ -91,6 +91,26 @@ TEST(SimFdi, CoilSignatureTableMatchesTheSimulatorsCoilField) {
   std::printf("coil signature table vs simulator: worst %.2e of |B|\n", worst);
 }
 
+// DIAGNOSTICS actuator check at the cold boot on the simulator (air-core and iron-core probes
+// through the runner's polling): the coil open from the start fails, every other one passes.
+TEST(SimFdi, DiagnosticsActuatorCheckFailsAnOpenCoilAtBoot) {
+  Scenario sc = adcs::sim::load_scenario(kBoot);
+  sc.duration_s = 20.0;
+  sc.faults.push_back(fault(0.0, "coil_open", "coil.y.air_b", 0.0));  // driver 5
+  const Json j = run(sc);
+  const Json& ev = j["run"]["firmware"]["adcs1"]["fdi_events"];
+  int n_coil = 0;
+  for (const auto& e : ev) n_coil += e[1] == 2 ? 1 : 0;
+  EXPECT_EQ(n_coil, 1) << ev.dump();
+  const double t = first_event(ev, 2, 4, 0.0);
+  EXPECT_GT(t, 0.0) << ev.dump();
+  EXPECT_LE(t, 6.5) << "inside DIAGNOSTICS (coil check deadline 6 s)";
+  EXPECT_EQ(last_mask(ev), -1) << "driver 5 was not in use: the working set 0x007 is unchanged";
+  EXPECT_EQ(j["mode_timeline"][0][1], "diagnostics") << j["mode_timeline"].dump();
+  EXPECT_EQ(j["mode_timeline"].back()[2], "diagnostics: switched to working set") << j["mode_timeline"].dump();
+  adcs::test::report("F.sim.diag_coil_check_detects_open", t, "s", "inside DIAGNOSTICS", t > 0.0 && t <= 6.5);
+}
+
 TEST(SimFdi, OpenAndShortedCoilsAreDetectedSwitchedAndDetumblingEnds) {
   Scenario sc = adcs::sim::load_scenario(kBoot);
   const double t_open = 2300.0, t_short = 2600.0;

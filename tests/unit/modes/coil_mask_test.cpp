@@ -253,4 +253,37 @@ TEST(CoilProbe, HealthyCoilsPassAndAnOpenCoilIsLatchedAndReplaced) {
   for (int d = 1; d < 9; ++d) EXPECT_EQ(app.modes().supervisor().coil_fault(d), CoilFault::None) << d;
 }
 
+// DIAGNOSTICS actuator check (issue F deliverable 4): every driver driven alone, the field
+// change at both magnetometers against the signature; one open coil fails (latched, replaced).
+TEST(CoilProbe, DiagnosticsDrivesEveryCoilAndFailsTheOpenOne) {
+  for (const bool open : {false, true}) {
+    ProbeRig rig;
+    rig.open[0] = open;  // driver 1
+    GarbageNvm nvm;
+    adcs::fw::ModeHardware mh;
+    mh.nvm = &nvm;
+    mh.start = adcs::fw::StartMode::Boot;
+    adcs::fw::Adcs1App app(rig.hw(), mh);
+    ASSERT_EQ(app.init(), adcs::Status::Ok);
+    double t_diag = -1.0;
+    std::uint16_t seen = 0;
+    for (TimeUs t = 0; t < 10000000 && t_diag < 0.0; t += 1000) {
+      rig.run(app, t + 1000);
+      std::uint16_t m = 0;
+      for (int d = 0; d < 9; ++d) m = static_cast<std::uint16_t>(m | (rig.en[d].level ? 1U << d : 0U));
+      if (app.modes().mode() == adcs::modes::Mode::Diagnostics) seen = static_cast<std::uint16_t>(seen | m);
+      if (app.modes().mode() == adcs::modes::Mode::Detumble) t_diag = static_cast<double>(rig.clock.t_us) * 1e-6;
+    }
+    ASSERT_GT(t_diag, 0.0) << "DIAGNOSTICS -> DETUMBLE (unreadable boot record)";
+    std::printf("open=%d: DIAGNOSTICS ended at %.1f s, pass 0x%03X fail 0x%03X\n", open, t_diag,
+                app.modes().diag_coil_pass(), app.modes().diag_coil_fail());
+    EXPECT_LE(t_diag, 6.5) << "check deadline kDiagMaxSamples = 6 s";
+    EXPECT_EQ(seen, 0x1FF) << "every driver was driven";
+    EXPECT_EQ(app.modes().diag_coil_pass(), open ? 0x1FE : 0x1FF);
+    EXPECT_EQ(app.modes().diag_coil_fail(), open ? 0x001 : 0x000);
+    EXPECT_EQ(app.modes().supervisor().coil_fault(0), open ? CoilFault::NoField : CoilFault::None);
+    EXPECT_EQ(app.modes().decide().coil_driver_mask, open ? 0x00E : 0x007);
+  }
+}
+
 }  // namespace
