@@ -5,6 +5,10 @@ adcs_flight_library(adcs_fw_common
   common/qemu_boot.cpp common/mode_core.cpp)
 target_link_libraries(adcs_fw_common PUBLIC adcs_common adcs_hal adcs_modes adcs_drivers)
 
+# Telecommand target over the mode core (issue F): what modes::TcDispatcher acts on in an app.
+adcs_flight_library(adcs_fw_tc_target common/app_tc_target.cpp)
+target_link_libraries(adcs_fw_tc_target PUBLIC adcs_fw_common adcs_tc_dispatch adcs_est_sgp4)
+
 adcs_flight_library(adcs_fw_selftest_float common/selftest_float.cpp)
 target_link_libraries(adcs_fw_selftest_float PUBLIC adcs_fw_common)
 

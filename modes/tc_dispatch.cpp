@@ -88,7 +88,11 @@ constexpr std::uint8_t kPoweredStates =
 }  // namespace
 
 TcDispatcher::TcDispatcher(ModeMachine& mm, TcAuthenticator& auth, TcTarget& target, Board board)
-    : mm_(mm), auth_(auth), target_(target), board_mask_(mask_of(board)) {}
+    : mm_(mm), own_(&mm), req_(own_), auth_(auth), target_(target), board_mask_(mask_of(board)) {}
+
+TcDispatcher::TcDispatcher(const ModeMachine& mm, ModeRequests& requests, TcAuthenticator& auth, TcTarget& target,
+                           Board board)
+    : mm_(mm), own_(nullptr), req_(requests), auth_(auth), target_(target), board_mask_(mask_of(board)) {}
 
 void TcDispatcher::finish(TcReply& out) {
   if (out.reason == Reason::Ok) {
@@ -242,11 +246,11 @@ void TcDispatcher::execute(const dict::DecodedCommand& d, std::uint64_t t_ms, Tc
 void TcDispatcher::mode_request(const dict::CommandSpec& c, std::uint64_t t_ms, TcReply& out) {
   CommandResult r;
   if (c.id == dict::cmd::kClearProhibition) {
-    r = mm_.request_clear_prohibition(t_ms);
+    r = req_.request_clear_prohibition(t_ms);
   } else if (c.goto_state == static_cast<std::int8_t>(Mode::Diagnostics)) {
-    r = mm_.request_diagnostics(t_ms);
+    r = req_.request_diagnostics(t_ms);
   } else {
-    r = mm_.request(t_ms, static_cast<Mode>(c.goto_state));
+    r = req_.request(t_ms, static_cast<Mode>(c.goto_state));
   }
   if (r.accepted) {
     return;

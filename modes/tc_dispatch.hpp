@@ -86,6 +86,37 @@ class TcTarget {
   ~TcTarget() = default;
 };
 
+/// Where mode requests go: the ModeMachine itself (tests, MachineRequests) or the firmware's
+/// ModeCore (firmware/common/app_tc_target.hpp), which also resets its retry policy, drains
+/// the events into its log and persists the boot record at once.
+class ModeRequests {
+ public:
+  virtual CommandResult request(std::uint64_t t_ms, Mode target) = 0;
+  virtual CommandResult request_diagnostics(std::uint64_t t_ms) = 0;
+  virtual CommandResult request_clear_prohibition(std::uint64_t t_ms) = 0;
+
+ protected:
+  ~ModeRequests() = default;
+};
+
+/// ModeRequests straight on a ModeMachine (nullptr: every request refused WrongState).
+class MachineRequests final : public ModeRequests {
+ public:
+  explicit MachineRequests(ModeMachine* mm) : mm_(mm) {}
+  CommandResult request(std::uint64_t t_ms, Mode target) override {
+    return mm_ != nullptr ? mm_->request(t_ms, target) : CommandResult{false, Reject::WrongState};
+  }
+  CommandResult request_diagnostics(std::uint64_t t_ms) override {
+    return mm_ != nullptr ? mm_->request_diagnostics(t_ms) : CommandResult{false, Reject::WrongState};
+  }
+  CommandResult request_clear_prohibition(std::uint64_t t_ms) override {
+    return mm_ != nullptr ? mm_->request_clear_prohibition(t_ms) : CommandResult{false, Reject::WrongState};
+  }
+
+ private:
+  ModeMachine* mm_;
+};
+
 /// Refusal counters for housekeeping telemetry.
 struct TcCounters {
   std::uint32_t accepted = 0;      //!< commands and parameter sets carried out
@@ -99,6 +130,9 @@ enum class SystemRequest : std::uint8_t { None, Reboot, Shutdown };
 class TcDispatcher {
  public:
   TcDispatcher(ModeMachine& mm, TcAuthenticator& auth, TcTarget& target, Board board);
+  /// Mode requests through `requests` (the firmware's ModeCore); `mm` is read for the state.
+  TcDispatcher(const ModeMachine& mm, ModeRequests& requests, TcAuthenticator& auth, TcTarget& target,
+               Board board);
 
   /// Telecommand port: f.payload = [cmd id][args][trailer].
   void command(const TcFrame& f, std::uint64_t t_ms, TcReply& out);
@@ -124,7 +158,9 @@ class TcDispatcher {
   void refuse_decode(const dict::Verdict& v, const dict::CommandSpec* c, std::size_t len, TcReply& out);
   void finish(TcReply& out);
 
-  ModeMachine& mm_;
+  const ModeMachine& mm_;
+  MachineRequests own_;
+  ModeRequests& req_;
   TcAuthenticator& auth_;
   TcTarget& target_;
   std::uint8_t board_mask_;

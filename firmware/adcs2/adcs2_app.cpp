@@ -84,7 +84,7 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
     app->arb_.release();  // coils were just switched off by the zero-mask apply
   }
   const DetumbleTelemetry& tm = app->chain_.telemetry();
-  app->modes_.step(now_us, tm.detumbled && tm.detumbled_valid, app->rate_);
+  app->modes_.step(now_us, tm.detumbled && tm.detumbled_valid, app->rate());
 }
 
 void Adcs2App::estimation_slot(void* self, TimeUs now_us) {

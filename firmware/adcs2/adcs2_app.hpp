@@ -55,6 +55,11 @@ class Adcs2App {
   /// Pointing (issue H): configure() its gains/magnet; telemetry(), reference(), dipole().
   PointingTask& pointing() { return point_; }
   const PointingTask& pointing() const { return point_; }
+  /// The |ω| given to the mode machine (estimator, or the bench rate when set).
+  modes::RateInput rate() const { return bench_rate_.valid ? bench_rate_ : rate_; }
+  /// Bench input of a host node without physics (./adcs node --rate-mdps): replaces the
+  /// estimator's |ω| for the mode machine while valid.
+  void set_bench_rate(const modes::RateInput& w) { bench_rate_ = w; }
 
  private:
   static void control_slot(void* self, TimeUs now_us);
@@ -71,6 +76,7 @@ class Adcs2App {
   hal::Watchdog* watchdog_;
   bool detumble_permit_ = true;
   modes::RateInput rate_{};  //!< |ω| for the mode machine (estimator, issue G; invalid until then)
+  modes::RateInput bench_rate_{};  //!< set_bench_rate (invalid: not used)
 };
 
 }  // namespace adcs::fw

@@ -1,7 +1,8 @@
 // adcs_sim — runs one scenario: physics + firmware nodes in lockstep, writes log.csv,
 // summary.json, plots and report.md into the output folder (docs/SCENARIOS.md).
 //   adcs_sim SCENARIO.toml [--set k=v]... [--seed N] [--duration S] [--out DIR] [--json]
-//            [--realtime [FACTOR]] [--run I] [--no-log] [--no-plots] [--quiet]
+//            [--realtime [FACTOR]] [--bus udp:PORT [--key FILE] [--root-key FILE]] [--run I]
+//            [--no-log] [--no-plots] [--quiet]
 // Exit status: 0 done, 2 scenario or usage error, 1 model/run-time error.
 #include <cstdio>
 #include <iostream>
@@ -33,6 +34,12 @@ int main(int argc, char** argv) {
   app.add_option("--realtime", realtime, "sleep to wall clock: FACTOR simulated s per wall s (default 1)")
       ->expected(0, 1)
       ->default_str("1");
+  std::string bus, bus_key, bus_root_key;
+  app.add_option("--bus", bus,
+                 "CAN bus (udp:PORT, socketcan:IFACE): every board of the scenario becomes a CSP node at its "
+                 "dictionary address for ./adcs ground; implies --realtime 1 unless given");
+  app.add_option("--key", bus_key, "with --bus: session key file provisioned into the boards' EEPROM");
+  app.add_option("--root-key", bus_root_key, "with --bus: the boards' root key file (REKEY)");
   app.add_option("--run", run_index, "Monte Carlo run index: apply the dispersions with run_seed(seed, I)");
   app.add_flag("--no-log", no_log, "no log.csv");
   app.add_flag("--no-plots", no_plots, "no plots/report.md");
@@ -63,6 +70,9 @@ int main(int argc, char** argv) {
     ro.write_log = sc.write_log && !no_log;
     ro.progress = !quiet;
     ro.realtime_factor = realtime;
+    ro.bus = bus;
+    ro.bus_key = bus_key;
+    ro.bus_root_key = bus_root_key;
     const nlohmann::ordered_json summary = run_simulation(sc, ro);
     if (sc.plots && !no_plots && ro.write_log) run_python("plot_sim.py", "'" + sc.out_dir + "'");
     if (json) {

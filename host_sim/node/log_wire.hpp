@@ -36,6 +36,21 @@ struct LogFields {
   std::uint16_t boot_count = 0;
 };
 
+/// What the application measured, estimated and commanded in the latest period (the node
+/// logs it; NodeCore::set_log_inputs). Raw values in the sensors' own units.
+struct LogInputs {
+  std::int16_t mag_counts[2][3] = {};   //!< [LSB] raw HMC6343 counts, unit 0 and 1 (B axes)
+  bool mag_valid[2] = {false, false};
+  std::int16_t gyro_mdps[3] = {};       //!< [mdeg/s] gyro rates (ADCS2; 0 on ADCS1)
+  bool gyro_valid = false;
+  std::int16_t q_BN_q15[4] = {32767, 0, 0, 0};  //!< estimate q_BN (Hamilton, scalar first) Q15
+  std::int16_t omega_BN_B_mdps[3] = {};  //!< [mdeg/s] estimated omega_BN_B
+  bool est_valid = false;
+  std::int16_t residual_mag_mrad = 0;   //!< [mrad] field-direction residual of the last update
+  std::int16_t dipole_e4Am2[3] = {};    //!< [1e-4 A m^2] commanded coil dipole
+  std::uint8_t faults = 0;              //!< modes::FaultBits of the supervisor
+};
+
 inline void put_be(std::uint8_t* p, std::uint32_t v, std::size_t n) {
   for (std::size_t k = 0; k < n; ++k) {
     p[k] = static_cast<std::uint8_t>(v >> (8u * (n - 1u - k)));

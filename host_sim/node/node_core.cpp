@@ -43,35 +43,19 @@ std::size_t NodeSystem::task_list(char* out, std::size_t cap) const {
   return append(out, n, cap, "\n");
 }
 
-namespace {
-
-modes::ModeConfig base_config(modes::Board b) {
-  modes::ModeConfig c;
-  c.board = b;
-  return c;
-}
-
-}  // namespace
-
-NodeCore::NodeCore(hal::CanController& can, hal::Nvm& nvm, const NodeConfig& cfg, const csp::IdentInfo& ident)
+NodeCore::NodeCore(hal::CanController& can, fw::AppTcTarget& target, const NodeConfig& cfg,
+                   const csp::IdentInfo& ident)
     : cfg_(cfg),
       can_if_(can, {cfg.version, cfg.address}),
       services_(ident, sys_),
       router_({cfg.version, cfg.address}, can_if_.sink(), &services_),
-      store_(nvm, modes::adcs_record_specs(), modes::kRecCount),
-      mm_(base_config(cfg.board)),
-      auth_(store_, cfg.root_key),
-      target_(store_, st_),
-      tc_(mm_, auth_, target_, cfg.board) {
+      target_(target),
+      auth_(target.core().store(), cfg.root_key),
+      tc_(target.core().machine(), target, auth_, target, cfg.board) {
   sys_.memfree = cfg.memfree;
   sys_.task_names = cfg.task_names;
   services_.set_interface("CAN", &can_if_.counters());
   target_.set_firmware_version(ident.firmware_version);
-  target_.set_rate(cfg.rate);
-  const dict::ParamSpec* gain = dict::find_param(dict::param::kTestGain);
-  if (gain != nullptr) {
-    st_.test_gain = dict::param_default(*gain);
-  }
 }
 
 void NodeCore::set_app_counters(const fw::AppCounters* app) { sys_.app = app; }
@@ -82,7 +66,7 @@ const modes::TcCounters& NodeCore::tc_counters() const { return tc_.counters(); 
 
 std::uint8_t NodeCore::key_id() const { return auth_.has_key() ? auth_.key_id() : 0u; }
 
-Status NodeCore::init(std::uint64_t now_us) {
+Status NodeCore::init() {
   const std::uint8_t ports[5] = {dict::kTelecommandPort, dict::kParameterPort, dict::kTelemetryPort,
                                  dict::kDumpPort, csp::port::kReboot};
   csp::Socket* socks[5] = {&tc_sock_, &param_sock_, &tlm_sock_, &dump_sock_, &reboot_sock_};
@@ -92,19 +76,9 @@ Status NodeCore::init(std::uint64_t now_us) {
       return s;
     }
   }
-  const Status st = store_.init();
   target_.load();
   auth_.load();
-  mm_ = modes::ModeMachine(modes::to_mode_config(target_.config(), base_config(cfg_.board)));
-  std::uint8_t b[modes::kBootSize]{};
-  modes::ModePersist boot = store_.read(modes::kRecBoot, b, sizeof b) == Status::Ok ? modes::decode_boot(b)
-                                                                                  : modes::ModePersist{};
-  if (store_.state(modes::kRecBoot) == modes::RecordState::DefaultsLoaded) {
-    boot.detumble_started = 1;  // boot record lost: prefer detumbling to another wait (docs/MODES.md)
-  }
-  mm_.power_on(now_us / 1000u, modes::ResetCause::PowerOn, boot);
-  step_modes(now_us);
-  return st;
+  return target_.core().init_status();
 }
 
 Status NodeCore::provision_key(std::uint8_t key_id, const std::uint8_t* key) {
@@ -113,7 +87,7 @@ Status NodeCore::provision_key(std::uint8_t key_id, const std::uint8_t* key) {
   }
   modes::KeyRecord k;
   std::uint8_t kb[modes::kKeyRecSize];
-  if (store_.read(modes::kRecKey, kb, sizeof kb) == Status::Ok) {
+  if (target_.core().store().read(modes::kRecKey, kb, sizeof kb) == Status::Ok) {
     k = modes::decode_key(kb);
     if (k.key_set == 1u) {
       const bool same = k.key_id == key_id && modes::ct_equal(k.key, key, modes::kKeySize);
@@ -127,14 +101,14 @@ Status NodeCore::provision_key(std::uint8_t key_id, const std::uint8_t* key) {
   k.key_set = 1;
   modes::encode(k, kb);
   std::memset(k.key, 0, sizeof k.key);
-  const Status s = store_.write(modes::kRecKey, kb, sizeof kb);
+  const Status s = target_.core().store().write(modes::kRecKey, kb, sizeof kb);
   std::memset(kb, 0, sizeof kb);
   auth_.load();
   return s;
 }
 
 void NodeCore::step(std::uint64_t now_us) {
-  target_.set_now(now_us);
+  target_.set_now(static_cast<TimeUs>(now_us));
   csp::Packet p;
   // Bounded: at most kMaxFramesPerPoll frames per poll() and 16 polls per step.
   for (std::size_t k = 0; k < 16; ++k) {
@@ -151,7 +125,6 @@ void NodeCore::step(std::uint64_t now_us) {
   can_if_.tick(now_us);
   router_.tick(now_us);
   sys_.free_buffers = static_cast<std::uint32_t>(can_if_.free_rx_slots());
-  step_modes(now_us);
   step_log(now_us);
   if (now_us >= next_sample_us_) {
     next_sample_us_ = now_us + 1000000u;
@@ -162,36 +135,12 @@ void NodeCore::step(std::uint64_t now_us) {
   }
 }
 
-// Mode machine with the node's fixed inputs; boot record persisted when due (bounded rate),
-// one parameter-store record scrubbed per second; events kept for the host log.
-void NodeCore::step_modes(std::uint64_t now_us) {
-  modes::StepInput in;
-  in.t_ms = now_us / 1000u;
-  in.rate = cfg_.rate;
-  in.diag = cfg_.diag;
-  mm_.step(in);
-  if (mm_.persist_due()) {
-    std::uint8_t b[modes::kBootSize];
-    modes::encode(mm_.persist(), b);
-    if (store_.write(modes::kRecBoot, b, sizeof b) == Status::Ok) {
-      mm_.persist_written();
-    }
-  }
-  if (now_us >= next_scrub_us_) {
-    next_scrub_us_ = now_us + 1000000u;
-    (void)store_.scrub_step();
-  }
-  modes::Event e;
-  while (mm_.events().pop(e)) {  // bounded by the queue capacity
-    events_.push(e);
-  }
-}
-
 void NodeCore::start_sample(std::uint64_t now_us) {
-  st_.sample_requested = false;
+  fw::TcRamState& ram = target_.ram();
+  ram.sample_requested = false;
   st_.buffers[0].clear();
-  st_.sample_remaining_s = st_.sample_request;
-  sample_.start(st_.sample_request, now_us / 1000u);
+  st_.sample_remaining_s = ram.sample_request;
+  sample_.start(ram.sample_request, now_us / 1000u);
   if (st_.sample_remaining_s > 0u) {
     --st_.sample_remaining_s;
     record_rows(now_us);  // first row now, then one per second
@@ -212,15 +161,13 @@ modes::TcFrame NodeCore::frame(const csp::Packet& req) {
 }
 
 // CSP reboot/shutdown: authenticated on this node (libcsp's service is open). No reply.
-void NodeCore::handle_reboot(const csp::Packet& req, std::uint64_t now_us) {
+// The owner of the node resets or stops the board (ModeCore keeps its boot record; the
+// commanded reboot is not told apart from a short boot yet: docs/MODES.md).
+void NodeCore::handle_reboot(const csp::Packet& req, std::uint64_t /*now_us*/) {
   const modes::SystemRequest r = tc_.reboot(frame(req));
   if (r == modes::SystemRequest::None) {
     return;
   }
-  mm_.power_off(now_us / 1000u);  // commanded: the next boot is not a short one
-  std::uint8_t b[modes::kBootSize];
-  modes::encode(mm_.persist(), b);
-  (void)store_.write(modes::kRecBoot, b, sizeof b);
   if (r == modes::SystemRequest::Reboot) {
     sys_.request_reboot();
   } else {
@@ -245,7 +192,7 @@ void NodeCore::serve_socket(csp::Socket& s, std::uint64_t now_us) {
       std::memcpy(reply.data, r.data, r.len);
       reply.length = static_cast<std::uint16_t>(r.len);
     }
-    if (st_.sample_requested) {
+    if (target_.ram().sample_requested) {
       start_sample(now_us);
     }
     if (reply.length > 0u) {

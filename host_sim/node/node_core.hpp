@@ -1,11 +1,13 @@
-// A bare CSP node: CanInterface + Router + Services on one CAN controller, plus the
-// dictionary services (telecommand, parameter, telemetry, dump ports) and the CSP reboot
-// port, all behind the flight telecommand dispatcher (modes/tc_dispatch.hpp): the mode
-// machine (modes/mode_machine.hpp), the parameter store over an NVM, HMAC-SHA-256
-// authentication with a persisted replay counter. Flight code: the same wiring goes into
-// firmware/ later.
-//   NodeCore node(can, nvm, cfg, ident);  node.init();   (optional: node.provision_key(...))
-//   every loop pass: node.step(now_us);   // poll, route, serve, mode machine, housekeeping
+// The CSP node of a board application: CanInterface + Router + Services on one CAN
+// controller, plus the dictionary services (telecommand, parameter, telemetry, dump ports)
+// and the CSP reboot port, all behind the flight telecommand dispatcher
+// (modes/tc_dispatch.hpp) acting on the APPLICATION's mode core through fw::AppTcTarget
+// (firmware/common/app_tc_target.hpp): its mode machine, its parameter store on the board
+// EEPROM, HMAC-SHA-256 authentication with the replay counter in that store. Flight code:
+// the same wiring goes into firmware/ later. Used by ./adcs node and ./adcs sim --bus
+// (host_sim/runner/bus_node.hpp).
+//   fw::AppTcTarget tgt(app.modes());  NodeCore node(can, tgt, cfg, ident);  node.init();
+//   every loop pass: tgt.set_rate(...); node.set_log_inputs(...); node.step(now_us);
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -15,14 +17,12 @@
 #include "can_protocol/services.hpp"
 #include "can_protocol/socket.hpp"
 #include "common/core/status.hpp"
+#include "firmware/common/app_tc_target.hpp"
 #include "firmware/common/board_app.hpp"
 #include "hal/can.hpp"
 #include "hal/nvm.hpp"
 #include "host_sim/node/log_wire.hpp"
 #include "host_sim/node/node_state.hpp"
-#include "host_sim/node/node_target.hpp"
-#include "modes/mode_machine.hpp"
-#include "modes/param_store.hpp"
 #include "modes/ring_log.hpp"
 #include "modes/sample_capture.hpp"
 #include "modes/tc_auth.hpp"
@@ -37,8 +37,6 @@ struct NodeConfig {
   const char* task_names = "";          //!< ps text prefix (slot names)
   std::uint32_t (*memfree)() = nullptr; //!< platform free-memory query, nullptr: 0
   const std::uint8_t* root_key = nullptr;  //!< modes::kKeySize bytes (flash provisioning area), nullptr: none
-  modes::RateInput rate{};              //!< fixed |ω| fed to the mode machine (no sensors here)
-  modes::DiagResult diag = modes::DiagResult::Pass;  //!< what DIAGNOSTICS reports (no devices)
 };
 
 inline constexpr std::size_t kSampleRows = 128;  //!< SAMPLE capture capacity (3.3 KB RAM)
@@ -63,9 +61,10 @@ class NodeSystem final : public csp::SystemControl {
 
 class NodeCore {
  public:
-  NodeCore(hal::CanController& can, hal::Nvm& nvm, const NodeConfig& cfg, const csp::IdentInfo& ident);
-  /// Bind the ports, load the parameter store, power the mode machine on (t = now_us).
-  [[nodiscard]] Status init(std::uint64_t now_us = 0);
+  /// target: over the application's ModeCore (already init()ed: its store is loaded).
+  NodeCore(hal::CanController& can, fw::AppTcTarget& target, const NodeConfig& cfg, const csp::IdentInfo& ident);
+  /// Bind the ports, read the TEST sequence and the authentication records.
+  [[nodiscard]] Status init();
   /// Integration-time provisioning of the first session key into the EEPROM (docs/MODES.md).
   /// Ok if written or already this key; Busy if another key is installed (re-key instead).
   [[nodiscard]] Status provision_key(std::uint8_t key_id, const std::uint8_t* key);
@@ -73,8 +72,11 @@ class NodeCore {
   // Accessors touching sys_ are out of line: host code (RTTI, UBSan vptr checks) must not
   // access the polymorphic member compiled without RTTI (see can_interface.hpp PacketSink).
   void set_app_counters(const fw::AppCounters* app);
-  /// One pass: drain CAN, route, dispatch, step the mode machine, persist, sample buffers.
+  /// One pass: drain CAN, route, dispatch, log, sample buffers (the application steps its
+  /// mode core itself).
   void step(std::uint64_t now_us);
+  /// What the application measured, estimated and commanded (log records, SAMPLE capture).
+  void set_log_inputs(const LogInputs& in) { log_in_ = in; }
 
   /// Log a record every period_ms into the ring log on `flash` (mounted here: the oldest
   /// record and the head are found again after a power loss). docs/MODES.md "Logging".
@@ -84,11 +86,9 @@ class NodeCore {
 
   Request pending_request() const;
   const NodeState& state() const { return st_; }
-  modes::Mode mode() const { return mm_.mode(); }
+  modes::Mode mode() const { return target_.core().mode(); }
   const modes::TcCounters& tc_counters() const;
   std::uint8_t key_id() const;
-  /// Next mode-machine event for the log (false: none).
-  bool pop_event(modes::Event& e) { return events_.pop(e); }
   const csp::IfCounters& if_counters() const { return can_if_.counters(); }
   const csp::RouterCounters& router_counters() const { return router_.counters(); }
 
@@ -101,7 +101,6 @@ class NodeCore {
   void handle_dump(const csp::Packet& req, csp::Packet& reply);
   std::size_t encode_telemetry(std::size_t index, std::uint64_t now_us, std::uint8_t* out) const;
   void record_rows(std::uint64_t now_us);
-  void step_modes(std::uint64_t now_us);
   void start_sample(std::uint64_t now_us);
   void step_log(std::uint64_t now_us);
   LogFields log_fields(std::uint64_t now_us) const;
@@ -118,15 +117,12 @@ class NodeCore {
   csp::Socket dump_sock_{};
   csp::Socket reboot_sock_{};
   NodeState st_{};
-  modes::ParamStore store_;
-  modes::ModeMachine mm_;
+  fw::AppTcTarget& target_;
   modes::TcAuthenticator auth_;
-  NodeTarget target_;
   modes::TcDispatcher tc_;
-  modes::ModeMachine::Events events_{};
   std::uint8_t hdr_[modes::kAuthHeaderSize]{};
   std::uint64_t next_sample_us_ = 0;
-  std::uint64_t next_scrub_us_ = 0;
+  LogInputs log_in_{};
   modes::RingLog log_{};
   modes::SampleCapture<kSampleRows> sample_{};
   std::uint32_t log_period_ms_ = 1000;  //!< [ms]

@@ -15,14 +15,16 @@ Status NodeCore::attach_log(hal::ExternalFlash& flash, const modes::RingLogConfi
 LogFields NodeCore::log_fields(std::uint64_t now_us) const {
   LogFields f;
   f.uptime_ms = static_cast<std::uint32_t>(now_us / 1000u);
-  f.unix_s = static_cast<std::uint32_t>(st_.unix_ms(now_us) / 1000u);
-  f.mode = static_cast<std::uint8_t>(mm_.mode());
-  f.rate_valid = cfg_.rate.valid;
-  f.time_valid = st_.time_valid;
-  f.omega_mdps = cfg_.rate.valid ? cfg_.rate.omega_mdps : 0;  // 0 with rate_valid = 0
+  const fw::TcRamState& ram = target_.ram();
+  const modes::RateInput w = target_.rate();
+  f.unix_s = static_cast<std::uint32_t>(ram.unix_ms(static_cast<TimeUs>(now_us)) / 1000u);
+  f.mode = static_cast<std::uint8_t>(mode());
+  f.rate_valid = w.valid;
+  f.time_valid = ram.time_valid;
+  f.omega_mdps = w.valid ? w.omega_mdps : 0;  // 0 with rate_valid = 0
   f.control_cycles = sys_.app != nullptr ? sys_.app->control_cycles : 0u;
   f.commands_accepted = static_cast<std::uint16_t>(tc_.counters().accepted);
-  f.boot_count = static_cast<std::uint16_t>(mm_.persist().boot_count);
+  f.boot_count = static_cast<std::uint16_t>(target_.core().persist().boot_count);
   return f;
 }
 

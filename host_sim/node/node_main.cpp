@@ -1,15 +1,21 @@
-// adcs_node (./adcs node): the host build of a board application as a bare CSP node on a
-// CAN backend (udp:PORT loopback bus or socketcan:IFACE), without physics. Runs the app's
-// 10 Hz / 1 Hz scheduler, the mode machine, the parameter store (--eeprom FILE, else RAM)
-// and the authenticated telecommand dispatcher; answers the standard CSP services and the
-// dictionary ports until SIGINT/SIGTERM (exit 0) or an authenticated reboot/shutdown request
-// (exit 0, or re-exec itself with --on-reboot restart). Prints one "adcs_node: ready ..."
-// line on stdout when it listens; mode transitions go to stderr. Exit 2: usage error, bus
-// could not be opened, or a key file is unusable.
+// adcs_node (./adcs node): one board application as a CSP node on a CAN backend (udp:PORT
+// loopback bus or socketcan:IFACE), without physics: the firmware app of the simulator
+// (host_sim/runner FirmwareNode on a SimBoard whose devices see a fixed truth: constant
+// field, the --rate-mdps rate, no Sun) with the CSP wiring of ./adcs sim --bus
+// (host_sim/runner/bus_node.hpp): the dispatcher acts on the app's ModeCore, parameter store
+// in --eeprom FILE (else the board's RAM EEPROM model). Board time = wall time since start.
+// Answers the standard CSP services and the dictionary ports until SIGINT/SIGTERM (exit 0)
+// or an authenticated reboot/shutdown request (exit 0, or re-exec itself with --on-reboot
+// restart). Prints one "adcs_node: ready ..." line on stdout when it listens; mode
+// transitions go to stderr. Exit 2: usage error, bus could not be opened, or a key file is
+// unusable.
 #include <poll.h>
 #include <sys/sysinfo.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -19,14 +25,11 @@
 #include <CLI/CLI.hpp>
 
 #include "can_protocol/dictionary/dictionary_gen.hpp"
-#include "firmware/adcs1/adcs1_app.hpp"
 #include "ground/key_file.hpp"
-#include "hal/host/file_nvm.hpp"
-#include "firmware/adcs2/adcs2_app.hpp"
 #include "hal/host/can/can_backend.hpp"
-#include "hal/host/host_clock.hpp"
-#include "host_sim/devices/sim_flash.hpp"
-#include "host_sim/node/node_core.hpp"
+#include "hal/host/file_nvm.hpp"
+#include "host_sim/runner/bus_node.hpp"
+#include "host_sim/runner/firmware_node.hpp"
 
 namespace {
 
@@ -58,94 +61,56 @@ struct Options {
 constexpr std::size_t kEepromPage = 64;
 constexpr std::size_t kEepromPages = 64;  //!< 4 KiB (the parameter store needs 18 pages)
 
-/// RAM EEPROM (erased 0xFF) when no --eeprom file is given.
-class RamNvm final : public adcs::hal::Nvm {
- public:
-  std::size_t page_size() const override { return kEepromPage; }
-  std::size_t page_count() const override { return kEepromPages; }
-  adcs::Status read(std::size_t off, std::uint8_t* d, std::size_t n) override {
-    if (off + n > sizeof mem_) return adcs::Status::OutOfRange;
-    std::memcpy(d, mem_ + off, n);
-    return adcs::Status::Ok;
-  }
-  adcs::Status write_page(std::size_t off, const std::uint8_t* d, std::size_t n) override {
-    if (off + n > sizeof mem_ || n == 0 || off / kEepromPage != (off + n - 1) / kEepromPage) {
-      return adcs::Status::InvalidArgument;
-    }
-    std::memcpy(mem_ + off, d, n);
-    return adcs::Status::Ok;
-  }
+/// Fixed truth of a node without physics: a constant 45 uT field, the bench rate about z,
+/// the Sun on +x in eclipse (no sun-sensor currents).
+adcs::sim::DeviceTruth static_truth(double t_s, int rate_mdps) {
+  adcs::sim::DeviceTruth d;
+  d.t_s = t_s;
+  d.b_B = adcs::math::Vec3d(20e-6, 10e-6, -39e-6);
+  d.omega_BN_B = adcs::math::Vec3d(0.0, 0.0, rate_mdps > 0 ? rate_mdps * 1e-3 * M_PI / 180.0 : 0.0);
+  d.illumination = 0.0;
+  d.sun_irradiance = 0.0;
+  return d;
+}
 
- private:
-  std::uint8_t mem_[kEepromPage * kEepromPages] = {};
-  bool init_ = [this] { std::memset(mem_, 0xFF, sizeof mem_); return true; }();
-};
-
-void print_events(adcs::node::NodeCore& node, const char* name) {
-  adcs::modes::Event e;
-  while (node.pop_event(e)) {
-    if (e.command && e.reject != adcs::modes::Reject::None) {
-      continue;  // refusals are counted in telemetry and answered on the bus
-    }
-    std::fprintf(stderr, "adcs_node: %s t=%.1f s mode %s -> %s (%s)\n", name, static_cast<double>(e.t_ms) / 1000.0,
-                 adcs::modes::to_string(e.from), adcs::modes::to_string(e.to), adcs::modes::to_string(e.cause));
+void print_transitions(const adcs::sim::FirmwareNode& fw, std::size_t& shown, std::size_t& faults) {
+  for (const auto& f = fw.fdi_events(); faults < f.size(); ++faults) {
+    std::fprintf(stderr, "adcs_node: %s t=%.1f s FDI kind %u unit %u detail %u\n", fw.name(), f[faults].t_s,
+                 static_cast<unsigned>(f[faults].event.kind), f[faults].event.unit, f[faults].event.detail);
+  }
+  const auto& tl = fw.transitions();
+  for (; shown < tl.size(); ++shown) {
+    std::fprintf(stderr, "adcs_node: %s t=%.1f s mode %s (%s)\n", fw.name(), tl[shown].t_s, tl[shown].mode.c_str(),
+                 tl[shown].cause.c_str());
   }
 }
 
-const adcs::dict::NodeSpec* find_node(const std::string& name) {
-  for (const adcs::dict::NodeSpec& n : adcs::dict::kNodes) {
-    if (name == n.name && n.mask != 0u) {
-      return &n;
-    }
-  }
-  return nullptr;
-}
-
-template <class App>
-int run(const Options& o, const adcs::dict::NodeSpec& spec, char** argv) {
+int run(const Options& o, char** argv) {
   using adcs::csp::Version;
+  adcs::sim::BusNodeConfig cfg;
+  try {
+    cfg = adcs::sim::bus_node_config(o.board, o.address, o.version == 1 ? Version::V1 : Version::V2);
+    if (!o.root_key.empty()) {
+      const adcs::ground::KeyFile root = adcs::ground::read_key_file(o.root_key);
+      cfg.keys.has_root = true;
+      std::copy(root.key.begin(), root.key.end(), cfg.keys.root.begin());
+    }
+    if (!o.provision_key.empty()) {
+      const adcs::ground::KeyFile session = adcs::ground::read_key_file(o.provision_key);
+      cfg.keys.session_id = session.id;
+      std::copy(session.key.begin(), session.key.end(), cfg.keys.session.begin());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "adcs_node: %s\n", e.what());
+    return 2;
+  }
+  cfg.node.memfree = &host_memfree;
   std::string err;
   auto bus = adcs::hal::open_can_backend(o.bus, err);
   if (!bus) {
     std::fprintf(stderr, "adcs_node: cannot open bus '%s': %s\n", o.bus.c_str(), err.c_str());
     return 2;
   }
-  adcs::hal::HostClock clock;
-  App app(clock);
-  if (!adcs::ok(app.init())) {
-    std::fprintf(stderr, "adcs_node: %s app init failed\n", spec.name);
-    return 1;
-  }
-  adcs::csp::IdentInfo ident;
-  ident.hostname = spec.name;
-  ident.model = "adcs host node";
-  ident.revision = ADCS_FW_VERSION_STR;
-  ident.date = __DATE__;
-  ident.time = __TIME__;
-  ident.firmware_version = ADCS_FW_VERSION_NUM;
-  ident.dictionary_hash = adcs::dict::kDictionaryHash;
-  adcs::node::NodeConfig cfg;
-  cfg.version = o.version == 1 ? Version::V1 : Version::V2;
-  cfg.address = static_cast<std::uint16_t>(o.address >= 0 ? o.address : spec.address);
-  cfg.board = spec.mask == adcs::dict::node::kAdcs1Mask ? adcs::modes::Board::Adcs1 : adcs::modes::Board::Adcs2;
-  cfg.task_names = "main loop: csp poll, control 10 Hz, slow 1 Hz";
-  cfg.memfree = &host_memfree;
-  cfg.rate = {o.rate_mdps, o.rate_mdps >= 0};
-  cfg.diag = o.diag == "fail" ? adcs::modes::DiagResult::FailNoWorkingSet : adcs::modes::DiagResult::Pass;
-  adcs::ground::KeyFile root, session;
-  try {
-    if (!o.root_key.empty()) {
-      root = adcs::ground::read_key_file(o.root_key);
-      cfg.root_key = root.key.data();
-    }
-    if (!o.provision_key.empty()) {
-      session = adcs::ground::read_key_file(o.provision_key);
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "adcs_node: %s\n", e.what());
-    return 2;
-  }
-  RamNvm ram;
   std::unique_ptr<adcs::hal::FileNvm> file;
   if (!o.eeprom.empty()) {
     file = std::make_unique<adcs::hal::FileNvm>(o.eeprom, kEepromPage, kEepromPages);
@@ -154,44 +119,69 @@ int run(const Options& o, const adcs::dict::NodeSpec& spec, char** argv) {
       return 2;
     }
   }
-  adcs::hal::Nvm& nvm = file ? static_cast<adcs::hal::Nvm&>(*file) : ram;
-  adcs::node::NodeCore node(*bus, nvm, cfg, ident);
-  const adcs::Status init = node.init(clock.now_us());
-  if (init == adcs::Status::InvalidArgument) {
+  // The flight cold boot (DIAGNOSTICS on the simulated magnetometers, then the §6.8 timer).
+  adcs::sim::Scenario sc;
+  adcs::sim::SimActuators actuators;
+  adcs::sim::NodeOptions no;
+  no.start = adcs::fw::StartMode::Boot;
+  no.eeprom = file.get();
+  auto t0 = std::chrono::steady_clock::now();
+  adcs::TimeUs boot_us = 0;  // board time the fast-forwarded boot took
+  const auto now_us = [&] {
+    return boot_us + static_cast<adcs::TimeUs>(
+                         std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0)
+                             .count());
+  };
+  std::unique_ptr<adcs::sim::FirmwareNode> fw;
+  try {
+    fw = adcs::sim::make_firmware_node(o.board, sc, actuators, no);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "adcs_node: %s app init failed: %s\n", o.board.c_str(), e.what());
+    return 1;
+  }
+  fw->set_bench_rate({o.rate_mdps, o.rate_mdps >= 0});
+  if (o.diag == "fail") {  // both magnetometers dead: DIAGNOSTICS fails, actuators prohibited
+    fw->board().magnetometer(0).set_failed(true);
+    fw->board().magnetometer(1).set_failed(true);
+  }
+  // Power-on and DIAGNOSTICS (3 s of magnetometer samples) fast-forwarded on board time
+  // before the node joins the bus: the node answers from IDLE (or DETUMBLE) at once.
+  for (int k = 0; k < 4000; ++k) {  // <= 20 s of board time, 5 ms passes as in the loop below
+    const std::string m = fw->mode();
+    if (m != "off" && m != "diagnostics" && k > 0) break;
+    boot_us += 5000;
+    fw->board().update_truth(static_truth(static_cast<double>(boot_us) * 1e-6, o.rate_mdps));
+    fw->poll_at(boot_us);
+  }
+  t0 = std::chrono::steady_clock::now();
+  adcs::sim::BusNode node(*fw, *bus, cfg);
+  (void)node.step(boot_us);
+  if (node.status() == adcs::Status::InvalidArgument) {
     std::fprintf(stderr, "adcs_node: cannot bind the dictionary ports\n");
     return 1;
   }
-  if (!o.provision_key.empty()) {
-    const adcs::Status ps = node.provision_key(session.id, session.key.data());
-    if (!adcs::ok(ps)) {
-      std::fprintf(stderr, "adcs_node: key provisioning refused (%s): the EEPROM holds another key; use REKEY\n",
-                   adcs::to_string(ps));
-      return 2;
-    }
+  if (!adcs::ok(node.status())) {
+    std::fprintf(stderr, "adcs_node: key provisioning refused (%s): the EEPROM holds another key; use REKEY\n",
+                 adcs::to_string(node.status()));
+    return 2;
   }
-  node.set_app_counters(&app.counters());
-  // One-orbit ring log in the board's external flash (H.2.4: ADCS1 ≈1.3 MB at 10 Hz, ADCS2
-  // ≈1 MB at 1 Hz), a RAM model here (lost at exit, like the default EEPROM).
-  const bool adcs1 = cfg.board == adcs::modes::Board::Adcs1;
-  adcs::sim::SimExternalFlash flash;  // 2 MiB, 4 KiB sectors
-  const adcs::modes::RingLogConfig log_cfg{0, adcs::modes::log_sectors_for(adcs1 ? 1300000u : 1000000u,
-                                                                           flash.sector_size())};
-  if (!adcs::ok(node.attach_log(flash, log_cfg, adcs1 ? 100u : 1000u))) {
-    std::fprintf(stderr, "adcs_node: cannot mount the ring log\n");
-    return 1;
-  }
-  std::printf("adcs_node: ready board=%s address=%u csp=v%d bus=%s dictionary=0x%08X key_id=%u\n", spec.name,
-              cfg.address, o.version, bus->describe().c_str(), adcs::dict::kDictionaryHash, node.key_id());
+  std::printf("adcs_node: ready board=%s address=%u csp=v%d bus=%s dictionary=0x%08X key_id=%u\n", o.board.c_str(),
+              cfg.node.address, o.version, bus->describe().c_str(), adcs::dict::kDictionaryHash,
+              node.core()->key_id());
   std::fflush(stdout);
-  while (g_stop == 0 && node.pending_request() == adcs::node::Request::None) {
+  std::size_t shown = 0, faults = 0;
+  adcs::node::Request req = adcs::node::Request::None;
+  while (g_stop == 0 && req == adcs::node::Request::None) {
     pollfd pfd{bus->fd(), POLLIN, 0};
     (void)::poll(&pfd, 1, 5);  // 5 ms: the 10 Hz slot is released on time, replies are prompt
-    node.step(clock.now_us());
-    app.poll();
-    print_events(node, spec.name);
+    const adcs::TimeUs t = now_us();
+    fw->board().update_truth(static_truth(static_cast<double>(t) * 1e-6, o.rate_mdps));
+    fw->poll_at(t);
+    req = node.step(t);
+    print_transitions(*fw, shown, faults);
   }
-  const auto req = node.pending_request();
-  const auto& c = node.if_counters();
+  const adcs::node::NodeCore* core = node.core();
+  const auto& c = core->if_counters();
   std::fprintf(stderr,
                "adcs_node: %s: rx_packets=%u tx_packets=%u rx_frames=%u frame_errors=%u drops=%u "
                "overflows=%u pool_exhausted=%u control_cycles=%u tc_accepted=%u tc_rejected=%u auth_refused=%u\n",
@@ -199,10 +189,10 @@ int run(const Options& o, const adcs::dict::NodeSpec& spec, char** argv) {
                : req == adcs::node::Request::Shutdown ? "shutdown requested"
                                                       : "stopped by signal",
                c.rx_packets, c.tx_packets, c.rx_frames, c.frame_errors, c.drops, c.overflows,
-               c.pool_exhausted, app.counters().control_cycles, node.tc_counters().accepted,
-               node.tc_counters().rejected, node.tc_counters().auth_refused);
+               c.pool_exhausted, fw->control_cycles(), core->tc_counters().accepted,
+               core->tc_counters().rejected, core->tc_counters().auth_refused);
   if (req == adcs::node::Request::Reboot && o.on_reboot == "restart") {
-    bus.reset();  // free the bus slot before the new image joins
+    bus.reset();  // free the bus slot before the fresh image joins
     std::fprintf(stderr, "adcs_node: restarting\n");
     ::execv("/proc/self/exe", argv);
     std::perror("adcs_node: execv");
@@ -238,11 +228,5 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const adcs::dict::NodeSpec* spec = find_node(o.board);
-  if (spec == nullptr) {
-    std::fprintf(stderr, "adcs_node: board '%s' is not in the dictionary\n", o.board.c_str());
-    return 2;
-  }
-  return o.board == "adcs1" ? run<adcs::fw::Adcs1App>(o, *spec, argv)
-                            : run<adcs::fw::Adcs2App>(o, *spec, argv);
+  return run(o, argv);
 }

@@ -32,8 +32,8 @@ std::size_t NodeCore::encode_telemetry(std::size_t index, std::uint64_t now_us,
   std::int64_t v = 0;
   switch (f.id) {
     case dict::tlm::kUptimeS: v = static_cast<std::int64_t>(now_us / 1000000u); break;
-    case dict::tlm::kState: v = static_cast<std::int64_t>(mm_.mode()); break;
-    case dict::tlm::kUnixS: v = static_cast<std::int64_t>(st_.unix_ms(now_us) / 1000u); break;
+    case dict::tlm::kState: v = static_cast<std::int64_t>(mode()); break;
+    case dict::tlm::kUnixS: v = static_cast<std::int64_t>(target_.ram().unix_ms(static_cast<TimeUs>(now_us)) / 1000u); break;
     case dict::tlm::kControlCycles: v = sys_.app != nullptr ? sys_.app->control_cycles : 0; break;
     case dict::tlm::kSlowCycles: v = sys_.app != nullptr ? sys_.app->slow_cycles : 0; break;
     case dict::tlm::kRxPackets: v = c.rx_packets; break;
@@ -42,13 +42,13 @@ std::size_t NodeCore::encode_telemetry(std::size_t index, std::uint64_t now_us,
     case dict::tlm::kDrops: v = c.drops; break;
     case dict::tlm::kCommandsAccepted: v = tc_.counters().accepted; break;
     case dict::tlm::kCommandsRejected: v = tc_.counters().rejected; break;
-    case dict::tlm::kTleEpochDayX1e3: v = st_.tle_epoch_day_x1e3; break;
+    case dict::tlm::kTleEpochDayX1e3: v = target_.ram().tle_epoch_day_x1e3; break;
     case dict::tlm::kAuthRefused: v = tc_.counters().auth_refused; break;
     case dict::tlm::kAuthLast: v = static_cast<std::int64_t>(tc_.counters().last_auth); break;
     case dict::tlm::kKeyId: v = auth_.has_key() ? auth_.key_id() : 0; break;  // never the key
     case dict::tlm::kAuthSeq: v = static_cast<std::int64_t>(auth_.last_seq() & 0xFFFFFFFFu); break;
-    case dict::tlm::kBootCount: v = mm_.persist().boot_count; break;
-    case dict::tlm::kResetCause: v = mm_.persist().last_reset_cause; break;
+    case dict::tlm::kBootCount: v = target_.core().persist().boot_count; break;
+    case dict::tlm::kResetCause: v = target_.core().persist().last_reset_cause; break;
     default: break;
   }
   return dict::store_value(f.type, int_value(v), out);

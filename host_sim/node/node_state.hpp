@@ -1,6 +1,6 @@
-// RAM state of a bare CSP node besides the mode machine and the parameter store
-// (node_core.hpp): the on-board UTC, the last TLE, SAMPLE and the housekeeping buffer,
-// test_gain. Flight code.
+// RAM state of the CSP node besides the application's (fw::AppTcTarget keeps the UTC, the
+// TLE, the SAMPLE request, test_gain): SAMPLE progress and the housekeeping buffers.
+// Flight code.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -56,23 +56,8 @@ struct RowRing {
 };
 
 struct NodeState {
-  bool time_valid = false;
-  std::uint64_t sync_unix_ms = 0;  //!< [ms] UTC at sync_at_us
-  std::uint64_t sync_at_us = 0;    //!< [us] uptime of the last TIME_SYNC
-  std::uint8_t tle[2 * dict::kTleLineLen]{};
-  bool tle_valid = false;
-  std::uint8_t tle_epoch_year = 0;        //!< two-digit year of the TLE epoch
-  std::uint32_t tle_epoch_day_x1e3 = 0;   //!< day of year x 1000
   std::uint32_t sample_remaining_s = 0;   //!< [s] SAMPLE still recording
-  bool sample_requested = false;          //!< SAMPLE accepted, not yet started
-  std::uint16_t sample_request = 0;       //!< [s] its duration
   RowRing buffers[kNumBuffers]{};
-  dict::Value test_gain{};                //!< test parameter (RAM only; NodeCore sets the default)
-
-  /// [ms] UTC now, 0 before the first TIME_SYNC.
-  std::uint64_t unix_ms(std::uint64_t now_us) const {
-    return time_valid ? sync_unix_ms + (now_us - sync_at_us) / 1000u : 0u;
-  }
 };
 
 }  // namespace adcs::node

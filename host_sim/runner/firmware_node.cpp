@@ -126,6 +126,21 @@ class Node final : public FirmwareNode {
   std::uint32_t faults_detected() const override {
     return faults_before_ + (app_ ? app_->modes().counters().faults_detected : 0U);
   }
+  const fw::AppCounters* app_counters() const override { return app_ ? &app_->counters() : nullptr; }
+  drivers::MagCounts mag_counts(int unit) const override {
+    return app_ && (unit == 0 || unit == 1) ? app_->detumble().unit_sample(unit) : drivers::MagCounts{};
+  }
+  modes::RateInput rate() const override {
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) return app_ ? app_->rate() : modes::RateInput{};
+    return modes::RateInput{};
+  }
+  void set_bench_rate(const modes::RateInput& w) override {
+    bench_rate_ = w;
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) {
+      if (app_) app_->set_bench_rate(w);
+    }
+  }
+  std::uint32_t boots() const override { return boots_; }
   bool enables_high() const override {
     for (int d = 1; d <= kNumCoils; ++d) {
       if (board_.driver_enable(d).read()) return true;
@@ -144,8 +159,11 @@ class Node final : public FirmwareNode {
   void boot(TimeUs t_us, modes::ResetCause cause) {
     board_.set_time_us(t_us);
     hang_until_us_ = 0;
-    const fw::ModeHardware mh{&board_.eeprom(), &board_.watchdog(), cause, opt_.start};
+    hal::Nvm* nvm = opt_.eeprom != nullptr ? opt_.eeprom : &board_.eeprom();
+    const fw::ModeHardware mh{nvm, &board_.watchdog(), cause, opt_.start};
     app_.emplace(hw_, mh);
+    ++boots_;
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) app_->set_bench_rate(bench_rate_);
     app_->set_detumble_enabled(opt_.detumble_enabled);
     if (!ok(app_->init())) throw std::runtime_error(std::string(name_) + ": init failed");
     if (preset_ != BdotPreset::kDesigned || wc_rad_s_ > 0.0) apply_bdot();
@@ -201,6 +219,8 @@ class Node final : public FirmwareNode {
   std::uint32_t cycles_before_ = 0;
   std::uint32_t faults_before_ = 0;
   std::uint32_t resets_ = 0;
+  std::uint32_t boots_ = 0;
+  modes::RateInput bench_rate_{};
   std::vector<ModeTransition> timeline_;
   std::vector<FdiRecord> fdi_;
 };

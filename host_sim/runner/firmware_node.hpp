@@ -19,6 +19,7 @@
 
 #include "common/core/stamped.hpp"
 #include "drivers/hbridge/hbridge.hpp"
+#include "firmware/common/board_app.hpp"
 #include "firmware/common/detumble_chain.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
 #include "firmware/adcs2/pointing_task.hpp"
@@ -88,11 +89,24 @@ class FirmwareNode {
   virtual std::uint32_t faults_detected() const = 0;
   /// Driver enables of this board high right now (whether or not the arbitration passes them).
   virtual bool enables_high() const = 0;
+
+  // --- CSP node on the bus (host_sim/runner/bus_node.hpp) ---
+  /// The application's slot counters; nullptr while unpowered.
+  virtual const fw::AppCounters* app_counters() const = 0;
+  /// Raw counts of magnetometer unit 0/1 in the last control period (invalid while unpowered).
+  virtual drivers::MagCounts mag_counts(int unit) const = 0;
+  /// The |ω| the application gives its mode machine (invalid on ADCS1).
+  virtual modes::RateInput rate() const = 0;
+  /// Bench |ω| for a node without physics (ADCS2; ignored on ADCS1); kept across resets.
+  virtual void set_bench_rate(const modes::RateInput& w) = 0;
+  /// Boots so far (1 after construction; +1 per reset or power return).
+  virtual std::uint32_t boots() const = 0;
 };
 
 struct NodeOptions {
   fw::StartMode start = fw::StartMode::Detumble;  //!< scenario firmware.start_mode
   bool detumble_enabled = true;                   //!< scenario firmware.detumble_enabled
+  hal::Nvm* eeprom = nullptr;  //!< board EEPROM instead of the SimBoard's (./adcs node --eeprom FILE)
 };
 
 /// SimBoard configuration of a board from the scenario's sensor errors; seed per board.

@@ -13,7 +13,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "can_protocol/dictionary/dictionary_gen.hpp"
+#include "ground/key_file.hpp"
 #include "host_sim/env/environment_model.hpp"
+#include "host_sim/runner/bus_node.hpp"
 #include "host_sim/runner/csv_log.hpp"
 #include "host_sim/runner/attitude_metrics.hpp"
 #include "host_sim/runner/command_schedule.hpp"
@@ -181,6 +184,28 @@ void firmware_columns(const FirmwareNode& n, LogRow& row) {
   row.mode = n.mode();
 }
 
+/// The boards on the CAN bus of RunOptions::bus (nullptr: no bus), with the key files.
+std::unique_ptr<SimBus> open_bus(const RunOptions& opt, std::vector<std::unique_ptr<FirmwareNode>>& nodes,
+                                 const Scenario& sc) {
+  if (opt.bus.empty()) return nullptr;
+  BusKeys keys;
+  if (!opt.bus_key.empty()) {
+    const ground::KeyFile k = ground::read_key_file(opt.bus_key);
+    keys.session_id = k.id;
+    std::copy(k.key.begin(), k.key.end(), keys.session.begin());
+  }
+  if (!opt.bus_root_key.empty()) {
+    const ground::KeyFile k = ground::read_key_file(opt.bus_root_key);
+    keys.has_root = true;
+    std::copy(k.key.begin(), k.key.end(), keys.root.begin());
+  }
+  auto bus = std::make_unique<SimBus>(opt.bus, nodes, sc, keys);
+  bus->step(0);
+  std::printf("adcs_sim: ready bus %s dictionary=0x%08X\n", bus->describe().c_str(), dict::kDictionaryHash);
+  std::fflush(stdout);
+  return bus;
+}
+
 /// CPU time of the calling thread [s] (Monte Carlo runs share the process).
 double thread_cpu_s() {
   timespec ts{};
@@ -225,13 +250,15 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     if (fw::EstimationTask* e = n->estimation())
       if (!ok(configure_estimation(*e, n->board(), sc, envm))) throw std::runtime_error("estimation: TLE refused");
 
+  std::unique_ptr<SimBus> bus = open_bus(opt, nodes, sc);
   std::unique_ptr<CsvLog> log;
   if (!opt.out_dir.empty() && opt.write_log) log = std::make_unique<CsvLog>(opt.out_dir + "/log.csv");
 
   const double dt = sc.control_period_s;
   const auto periods = static_cast<std::int64_t>(std::llround(sc.duration_s / dt));
   const auto log_every = static_cast<std::int64_t>(std::llround(sc.log_period_s / dt));
-  const double realtime = opt.realtime_factor > 0.0 ? opt.realtime_factor : sc.realtime_factor;
+  double realtime = opt.realtime_factor > 0.0 ? opt.realtime_factor : sc.realtime_factor;
+  if (bus && !(realtime > 0.0)) realtime = 1.0;  // a bus session runs against the wall clock
   Progress progress(opt.progress, static_cast<double>(periods) * dt);
   Totals tot;
   tot.max_rate = x.omega_BN_B.norm();
@@ -280,7 +307,17 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     tot.max_alt = std::fmax(tot.max_alt, es.altitude);
 
     if ((k & 1023) == 0) progress.update(t);
-    if (realtime > 0.0) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>((t + dt) / realtime));
+    if (realtime > 0.0) {
+      const auto wall_due = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>((t + dt) / realtime));
+      if (bus) {
+        const TimeUs t_next = static_cast<TimeUs>(k + 1) * kPeriodUs;
+        bus->step(t_next);
+        bus->serve_until(wall_due, t_next);  // the boards stay at t + dt meanwhile
+      } else {
+        std::this_thread::sleep_until(wall_due);
+      }
+    }
   }
   const double t_end = static_cast<double>(periods) * dt;
   progress.update(t_end);

@@ -7,7 +7,9 @@
 //      segment integrates the rigid body with τ = τ_dist(t) + m_seg × b_B(t) held
 //   4. every outputs.log_period_s a CSV row (truth at t, before the step)
 // Runs as fast as possible, or sleeps to a wall clock (realtime factor k: k simulated
-// seconds per wall second). Deterministic: no wall time enters the log or the physics.
+// seconds per wall second). Deterministic: no wall time enters the log or the physics
+// (except through telecommands when the boards are on a bus: RunOptions::bus; the bus is
+// served after every period and while waiting for the wall clock).
 #pragma once
 #include <string>
 #include <vector>
@@ -23,7 +25,12 @@ struct RunOptions {
   std::string out_dir;            //!< where log.csv and summary.json go; empty: no files
   bool write_log = true;
   bool progress = true;           //!< progress line on stderr
-  double realtime_factor = 0.0;   //!< 0: as fast as possible
+  double realtime_factor = 0.0;   //!< 0: as fast as possible (1 when `bus` is set)
+  /// CAN bus spec ("udp:PORT"): every board becomes a CSP node at its dictionary address
+  /// (host_sim/runner/bus_node.hpp); a "adcs_sim: ready bus ..." line goes to stdout.
+  std::string bus;
+  std::string bus_key;       //!< session key file provisioned into the boards (ground --key)
+  std::string bus_root_key;  //!< root key file (REKEY)
 };
 
 /// Constant dipole over part of a control period.
