@@ -53,7 +53,7 @@ cp::StampedReference PointingTask::select(std::uint8_t id, const modes::ConfigPa
     case 2: {
       const int i = id - 1;
       if (!site_ok_[i]) return cp::StampedReference{};
-      const cp::StampedReference r = site_[i].evaluate(nav);
+      cp::StampedReference r = site_[i].evaluate(nav);
       tm_.elevation_rad = r.value.elevation_rad;
       return r;
     }
