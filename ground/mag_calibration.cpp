@@ -39,24 +39,29 @@ MagCalibration fit_mag_calibration(const std::vector<Vec3d>& m, const std::vecto
   }
   r2 /= double(b_ref.size());
   const bool constant = (hi - lo) <= 0.02 * hi;
-  const Eigen::Index cols = constant ? 9 : 10;
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(m.size()), cols);
-  Eigen::VectorXd y(static_cast<Eigen::Index>(m.size()));
+  // Normal equations in fixed size (the project builds with EIGEN_NO_MALLOC); the unused
+  // 10th column of the constant case is pinned by a unit diagonal and a zero right-hand side.
+  using Mat10 = Eigen::Matrix<double, 10, 10>;
+  using Vec10 = Eigen::Matrix<double, 10, 1>;
+  Mat10 N = Mat10::Zero();
+  Vec10 g = Vec10::Zero();
   for (std::size_t k = 0; k < m.size(); ++k) {
     const Vec3d v = m[k] / s;
-    const auto i = static_cast<Eigen::Index>(k);
-    A.row(i).head<9>() << v.x() * v.x(), v.y() * v.y(), v.z() * v.z(), 2 * v.x() * v.y(), 2 * v.x() * v.z(),
-        2 * v.y() * v.z(), -2 * v.x(), -2 * v.y(), -2 * v.z();
-    if (!constant) A(i, 9) = 1.0;
-    y(i) = constant ? 1.0 : (b_ref[k] / s) * (b_ref[k] / s);
+    Vec10 a;
+    a << v.x() * v.x(), v.y() * v.y(), v.z() * v.z(), 2 * v.x() * v.y(), 2 * v.x() * v.z(), 2 * v.y() * v.z(),
+        -2 * v.x(), -2 * v.y(), -2 * v.z(), constant ? 0.0 : 1.0;
+    const double y = constant ? 1.0 : (b_ref[k] / s) * (b_ref[k] / s);
+    N += a * a.transpose();
+    g += a * y;
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  if (constant) N(9, 9) = 1.0;
+  const Eigen::JacobiSVD<Mat10> svd(N, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto& sv = svd.singularValues();
-  if (!(sv(cols - 1) > 1e-9 * sv(0))) {
+  if (!(sv(9) > 1e-12 * sv(0))) {  // normal equations: the square of the design's 1e-6
     r.error = "samples do not span the sphere of directions (singular fit)";
     return r;
   }
-  Eigen::VectorXd p = svd.solve(y);
+  Vec10 p = svd.solve(g);
   Mat3d M;
   M << p(0), p(3), p(4), p(3), p(1), p(5), p(4), p(5), p(2);
   if (constant) {  // mᵀMm − 2cᵀm = 1 ⇒ (m − o)ᵀ M (m − o) = 1 + oᵀ M o

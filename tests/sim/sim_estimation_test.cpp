@@ -47,18 +47,25 @@ TEST(SimEstimation, SeedTable62ConditionsTwoOrbits) {
   adcs::test::report("G.sim.attitude_eclipse_p95", e95, "deg", "<= 3 deg", e95 <= 3.0);
   adcs::test::report("G.sim.attitude_sunlit_max", smax, "deg", "<= 3 deg", smax <= 3.0);
   adcs::test::report("G.sim.attitude_eclipse_max", emax, "deg", "<= 6 deg", emax <= 6.0);
+  const Json& a3 = j["attitude_error_after_300s_deg"];
+  const double s3max = num(a3["sunlit"]["max"]), e3max = num(a3["eclipse"]["max"]);
+  adcs::test::report("G.sim.attitude_sunlit_max_after_300s", s3max, "deg", "<= 3 deg", s3max <= 3.0);
+  adcs::test::report("G.sim.attitude_eclipse_max_after_300s", e3max, "deg", "<= 6 deg", e3max <= 6.0);
   adcs::test::report("G.sim.convergence_after_init", t_conv - t_init, "s", "<= 300 s", t_conv - t_init <= 300.0);
   adcs::test::report("G.sim.sun_vector_p95", sun95, "deg", "(photodiodes, albedo in truth)", true);
   adcs::test::report("G.sim.rate_error_p95", rate95, "deg/s", "(after convergence)", true);
-  // Goals met (measured seed 7: eclipse p95 2.33 / max 3.15°, converged 86 s after init):
+  // Goals met (measured seed 7: eclipse p95 2.34 / max 3.13°, converged 40 s after init):
   EXPECT_LE(e95, 3.0);
   EXPECT_LE(emax, 6.0);
   EXPECT_LE(t_conv - t_init, 300.0);
   EXPECT_LE(t_init, 60.0);
-  // Sunlit goals not met (measured p95 2.66 / max 4.94°, limited by the photodiode sun
-  // vector, docs/ATTITUDE.md): regression bounds, measured + ~20 %.
-  EXPECT_LE(s95, 3.2);
+  // Sunlit p95 goal met since the per-step sun R and the albedo unit-norm fix (session 3:
+  // seed 7 1.43°, seeds 1–4 1.31–1.49°; before 2.66°). The max is not: it is the decay from
+  // 5° right after the convergence time (4.68°) and, after 300 s, the first samples after
+  // eclipse exit (3.25°): regression bounds, measured + ~10 %.
+  EXPECT_LE(s95, 1.5);
   EXPECT_LE(smax, 5.0);  // < 5° by the convergence definition
+  EXPECT_LE(s3max, 3.6);
   EXPECT_LE(num(j["euler_error_max_deg"]["sunlit_after_1000s"]), 5.41);   // seed Table 6.2 last row
   EXPECT_LE(num(j["euler_error_max_deg"]["eclipse_after_1000s"]), 9.51);  // seed
   EXPECT_LE(sun95, 5.7);
