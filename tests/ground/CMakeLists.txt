@@ -38,3 +38,9 @@ adcs_unit_test(log_e2e_test SOURCES log_e2e_test.cpp LIBS nlohmann_json::nlohman
 target_compile_definitions(log_e2e_test PRIVATE ADCS_NODE_BIN="$<TARGET_FILE:adcs_node>"
   ADCS_GROUND_BIN="$<TARGET_FILE:adcs_ground>")
 add_dependencies(log_e2e_test adcs_node adcs_ground)
+
+# Issue F: the simulator's boards on the bus (./adcs sim --bus), commanded by adcs_ground.
+adcs_unit_test(sim_bus_e2e_test SOURCES sim_bus_e2e_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(sim_bus_e2e_test PRIVATE ADCS_SIM_BIN="$<TARGET_FILE:adcs_sim>"
+  ADCS_GROUND_BIN="$<TARGET_FILE:adcs_ground>")
+add_dependencies(sim_bus_e2e_test adcs_sim adcs_ground)

@@ -1,0 +1,120 @@
+// The simulator on the bus (issue F, `./adcs sim SCENARIO --bus udp:PORT`): an adcs_sim process
+// runs pointing_nadir.toml (ADCS2 app with physics, bench start in DETUMBLE) at 50x real time
+// with its board on a udp loopback bus of its own; the adcs_ground tool pings it, commands
+// STANDBY then DETUMBLE (Table H.1: STANDBY from DETUMBLE, DETUMBLE from STANDBY) and sees
+// each mode change in telemetry of the same application, and the board clock advancing with
+// the simulated time (not the wall clock). Reference: the scenario (start mode, board), Table
+// H.1 source states; no timing is asserted (bounded retries only).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/ground/test_bus.hpp"
+
+namespace {
+
+struct Out {
+  int rc = -1;
+  std::string out;
+  nlohmann::json json() const { return nlohmann::json::parse(out.substr(0, out.find('\n')), nullptr, false); }
+};
+
+Out run(const std::string& args) {
+  const std::string cmd = std::string(ADCS_GROUND_BIN) + " " + args + " 2>/dev/null";
+  Out r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class SimBusE2e : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    port_ = adcs::test::ground::claim_port(lock_fd_);
+    ASSERT_GT(port_, 0) << "no free test bus";
+    const std::string tag = "/tmp/adcs-simbus-test-" + std::to_string(port_);
+    key_ = tag + ".key";
+    out_ = tag + ".d";
+    std::remove(key_.c_str());
+    std::remove((key_ + ".seq").c_str());
+    ASSERT_EQ(run("keygen " + key_ + " --id 1").rc, 0);
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    pid_ = ::fork();
+    ASSERT_GE(pid_, 0);
+    if (pid_ == 0) {
+      ::dup2(fds[1], 1);
+      ::close(fds[0]);
+      const std::string bus = "udp:" + std::to_string(port_);
+      const std::string scen = std::string(ADCS_SOURCE_DIR) + "/host_sim/scenarios/pointing_nadir.toml";
+      ::execl(ADCS_SIM_BIN, ADCS_SIM_BIN, scen.c_str(), "--bus", bus.c_str(), "--key", key_.c_str(), "--realtime",
+              "50", "--out", out_.c_str(), "--no-log", "--no-plots", "--quiet", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    const std::string got = adcs::test::ground::read_first_line(fds[0]);
+    ASSERT_NE(got.find("adcs_sim: ready bus adcs2@5"), std::string::npos) << got;
+  }
+
+  void TearDown() override {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGTERM);
+      int st = 0;
+      EXPECT_EQ(::waitpid(pid_, &st, 0), pid_);
+    }
+    std::remove(key_.c_str());
+    std::remove((key_ + ".seq").c_str());
+    (void)std::system(("rm -rf '" + out_ + "'").c_str());
+    if (lock_fd_ >= 0) ::close(lock_fd_);
+  }
+
+  Out ground(const std::string& args) {
+    return run("--bus udp:" + std::to_string(port_) + " --json --key " + key_ + " " + args);
+  }
+  nlohmann::json watch() { return ground("watch adcs2 --count 1").json(); }
+
+  int port_ = 0;
+  int lock_fd_ = -1;
+  std::string key_, out_;
+  pid_t pid_ = -1;
+};
+
+TEST_F(SimBusE2e, GroundCommandsTheSimulatedBoard) {
+  ASSERT_EQ(ground("ping adcs2").rc, 0);
+  const nlohmann::json w0 = watch();
+  ASSERT_TRUE(w0.is_object());
+  EXPECT_EQ(w0["state_name"], "DETUMBLE");  // scenario bench start
+  const Out sb = ground("send adcs2 STANDBY");
+  ASSERT_EQ(sb.rc, 0) << sb.out;
+  EXPECT_EQ(watch()["state_name"], "STANDBY");
+  const Out dt = ground("send adcs2 DETUMBLE");
+  ASSERT_EQ(dt.rc, 0) << dt.out;
+  const nlohmann::json w1 = watch();
+  EXPECT_EQ(w1["state_name"], "DETUMBLE");
+  EXPECT_EQ(w1["commands_accepted"], 2);
+  // The board clock is the simulation's: it runs 50x faster than the wall clock, so after
+  // 0.5 s of wall time it has advanced by more than the 0.5 s a wall-clock node would show.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const nlohmann::json w2 = watch();
+  EXPECT_GT(w2["uptime_s"].get<double>() - w1["uptime_s"].get<double>(), 5.0);
+  // A refusal names the state (Table H.1: TEST is not reachable from DETUMBLE).
+  const Out bad = ground("send adcs2 TEST");
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_NE(bad.out.find("state DETUMBLE"), std::string::npos) << bad.out;
+}
+
+}  // namespace
