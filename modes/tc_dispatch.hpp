@@ -100,7 +100,7 @@ class ModeRequests {
 };
 
 /// ModeRequests straight on a ModeMachine (nullptr: every request refused WrongState).
-class MachineRequests final : public ModeRequests {
+class MachineRequests final : public ModeRequests {  // NOLINT(cppcoreguidelines-virtual-class-destructor): final, owned by value
  public:
   explicit MachineRequests(ModeMachine* mm) : mm_(mm) {}
   CommandResult request(std::uint64_t t_ms, Mode target) override {

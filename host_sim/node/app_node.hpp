@@ -16,7 +16,8 @@ class AppNode {
   /// orbit: where an uploaded TLE / TIME_SYNC go (ADCS2's estimation), nullptr: nowhere.
   AppNode(hal::CanController& can, fw::ModeCore& core, const NodeConfig& cfg, const csp::IdentInfo& ident,
           fw::OrbitInputs* orbit);
-  ~AppNode();
+  // Out of line on purpose: host code must not inline the polymorphic target's destruction.
+  ~AppNode();  // NOLINT(performance-trivially-destructible)
   AppNode(const AppNode&) = delete;
   AppNode& operator=(const AppNode&) = delete;
 
