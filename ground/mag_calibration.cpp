@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -184,7 +185,7 @@ bool read_mag_csv(const std::string& path, MagCsvColumns& cols, double ref_norm,
       Vec3d r;
       for (int a = 0; a < 3; ++a) {
         const auto c = static_cast<std::size_t>(t.col[static_cast<std::size_t>(a)]);
-        r[a] = c < v.size() ? v[c] : NAN;
+        r[a] = c < v.size() ? v[c] : std::numeric_limits<double>::quiet_NaN();
       }
       return r;
     };

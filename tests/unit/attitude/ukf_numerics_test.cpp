@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "estimation/attitude/attitude_ukf.hpp"
 
@@ -249,7 +250,7 @@ TEST(UkfNumerics, PerStepSunVarianceReplacesTheConfiguredR) {
   EXPECT_NEAR(zc / za, (p_yy + r) / (p_yy + 0.25), 0.02);
   // unusable (a zero or NaN entry): the configured R
   const auto d = sun_step(Vec3d(0.25, 0.0, 0.25));
-  const auto e = sun_step(Vec3d(0.25, NAN, 0.25));
+  const auto e = sun_step(Vec3d(0.25, std::numeric_limits<double>::quiet_NaN(), 0.25));
   EXPECT_NEAR(d.output().value.innovation_var(1), a.output().value.innovation_var(1), 1e-15);
   EXPECT_NEAR(e.output().value.innovation_var(1), a.output().value.innovation_var(1), 1e-15);
   EXPECT_EQ(e.output().value.faults, 0);
