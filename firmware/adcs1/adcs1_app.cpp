@@ -37,7 +37,9 @@ void Adcs1App::control_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs1App*>(self);
   ++app->core_.counters().control_cycles;
   const ModeDecision d = app->modes_.decide();  // Table 3.11 for the present mode
-  app->chain_.set_enabled((d.detumble || d.coil_test) && app->detumble_permit_);
+  if (d.test_drive) app->chain_.set_test_dipole(d.test_m_B);  // TEST sequence step
+  else app->chain_.clear_external_dipole();
+  app->chain_.set_enabled((d.detumble || d.coil_test || d.test_drive) && app->detumble_permit_);
   if (d.sample_mag) {
     app->chain_.set_unit_mask(d.mag_unit_mask);
     app->chain_.set_driver_mask(d.coil_driver_mask);

@@ -59,10 +59,12 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
   if (point) {
     const auto& m = app->point_.dipole();  // zero while the pointing task has no valid command
     app->chain_.set_external_dipole(to_vec3t(m.valid ? m.value : math::Vec3f(math::Vec3f::Zero())));
+  } else if (d.test_drive) {
+    app->chain_.set_test_dipole(d.test_m_B);  // TEST sequence step
   } else {
     app->chain_.clear_external_dipole();
   }
-  app->chain_.set_enabled((d.detumble || d.coil_test || point) && app->detumble_permit_);
+  app->chain_.set_enabled((d.detumble || d.coil_test || point || d.test_drive) && app->detumble_permit_);
   // Raise the line one period before driving: ADCS1 reads it at its next control slot, so
   // the two boards never command the coils in the same period (§3.5.2, issue F acceptance).
   const bool held_before = app->arb_.held();

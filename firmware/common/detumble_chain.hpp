@@ -83,6 +83,20 @@ class DetumbleChain {
     ext_ = true;
   }
   void clear_external_dipole() { ext_ = false; }
+  /// TEST step (ModeDecision::test_m_B): frac[i]/127 of the B-dot per-axis limit m_max_B
+  /// (the full scale of one coil per axis) as the external dipole.
+  void set_test_dipole(const std::int8_t frac[3]) {
+    const auto& mmax = bdot_.config().m_max_B;
+    control::bdot::Vec3T<typename N::Dipole> m{};
+    for (int i = 0; i < 3; ++i) {
+      if constexpr (std::is_same_v<S, float>) {
+        m[i] = mmax[i] * static_cast<float>(frac[i]) / 127.0f;
+      } else {
+        m[i] = N::Dipole::from_raw(static_cast<std::int32_t>(std::int64_t{mmax[i].raw()} * frac[i] / 127));
+      }
+    }
+    set_external_dipole(m);
+  }
   bool external_dipole() const { return ext_; }
   /// Coil probes (drivers/hbridge/coil_signature.hpp) while on: every kProbeEvery periods one
   /// driver of the mask, in turn, is driven alone at the probe voltage and both magnetometers

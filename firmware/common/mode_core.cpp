@@ -102,7 +102,25 @@ ModeDecision ModeCore::decide() const {
   d.coil_driver_mask = sup_.driver_mask();
   d.coil_probe = start_ == StartMode::Boot && d.detumble && machine_.mode() == modes::Mode::Detumble;
   d.coil_test = start_ == StartMode::Boot && machine_.mode() == modes::Mode::Diagnostics && d.actuators_allowed;
+  d.low_power = machine_.low_power();
+  if (a.controller == modes::Controller::Manual && d.actuators_allowed) test_step(d);
   return d;
+}
+
+// The step of the TEST sequence for this period: steps run back to back from TEST entry, a
+// step of duration 0 (or the end of the 8) ends the sequence (Table H.1 ADCS2_TEST_SEQ).
+void ModeCore::test_step(ModeDecision& d) const {
+  const std::uint64_t t_ms = std::uint64_t{test_periods_} * kControlPeriodMs;
+  std::uint64_t end_ms = 0;
+  for (const modes::TestStep& s : test_seq_.steps) {
+    if (s.duration_s == 0) return;
+    end_ms += std::uint64_t{s.duration_s} * 1000U;
+    if (t_ms < end_ms) {
+      d.test_drive = true;
+      for (int i = 0; i < 3; ++i) d.test_m_B[i] = s.m_B[i];
+      return;
+    }
+  }
 }
 
 void ModeCore::mag_samples(const drivers::MagCounts& a, const drivers::MagCounts& b, std::int32_t lsb_nT) {
@@ -178,6 +196,7 @@ void ModeCore::step(TimeUs now_us, bool detumble_done, modes::RateInput rate) {
   in.diag = machine_.mode() == modes::Mode::Diagnostics ? diagnostics_verdict() : modes::DiagResult::Pending;
   in.faults = start_ == StartMode::Boot ? sup_.faults() : 0;
   if (sup_.drivers_enabled() != cfg_.drivers_enabled) sup_.set_drivers_enabled(cfg_.drivers_enabled);
+  if (machine_.mode() == modes::Mode::Test && test_periods_ < 0xFFFFFFFFU) ++test_periods_;
   machine_.step(in);
   maybe_retry(t);
   drain(t);
@@ -238,6 +257,13 @@ void ModeCore::drain(std::uint64_t t_ms) {
     fed_since_entry_ = false;
   }
   if (now != last_mode_ && !machine_.activities().sensors) fed_since_entry_ = false;
+  if (now != last_mode_ && now == modes::Mode::Test) {
+    // TEST entry: the sequence as last written by telecommand (AppTcTarget persists it).
+    std::uint8_t b[modes::kTestSeqSize] = {};
+    test_seq_ = ok(store_.read(modes::kRecTestSeq, b, modes::kTestSeqSize)) ? modes::decode_test_seq(b)
+                                                                           : modes::TestSequence{};
+    test_periods_ = 0;
+  }
   last_mode_ = now;
 
   modes::Event ev{};

@@ -68,6 +68,14 @@ struct ModeDecision {
   /// DIAGNOSTICS actuator check (flight start, actuators allowed): the chain probes every
   /// driver in turn and drives nothing else (DetumbleChain::set_probe(true, true)).
   bool coil_test = false;
+  /// TEST (controller Manual, actuators allowed): the stored TEST sequence (Table H.2
+  /// test_sequence, kRecTestSeq, read at TEST entry) is in a step; test_m_B is its dipole.
+  /// false once a step of duration 0 or the 8th step has ended: coils off, TEST continues.
+  bool test_drive = false;
+  std::int8_t test_m_B[3] = {0, 0, 0};  //!< [1/127 of full scale] TEST step dipole per axis
+  /// IDLE for idle_low_power_s without a telecommand (ModeMachine::low_power). IDLE samples
+  /// and drives nothing in any case (Table 3.11); this is the power-system hint.
+  bool low_power = false;
 };
 
 /// One logged machine or FDI event with the board time.
@@ -114,6 +122,7 @@ class ModeCore {
   static constexpr std::uint8_t kDiagCoilFails = 2;        //!< failed checks that latch a driver
   static constexpr std::int64_t kDiagRatioMinPct = 30;     //!< [%] measured / expected signature
   static constexpr std::int64_t kDiagRatioMaxPct = 300;
+  static constexpr std::uint32_t kControlPeriodMs = 100;   //!< [ms] 10 Hz control (TEST step clock)
   using Log = modes::EventQueue<ModeLogEntry, kLogCapacity>;
 
   ModeCore(modes::Board board, const ModeHardware& mh);
@@ -178,6 +187,7 @@ class ModeCore {
   void maybe_retry(std::uint64_t t_ms);
   void reset_supervisor();
   void diag_coil_check(int driver, const modes::CoilTrial& t);
+  void test_step(ModeDecision& d) const;
 
   modes::Board board_;
   StartMode start_;
@@ -198,6 +208,8 @@ class ModeCore {
   std::uint8_t diag_probes_ = 0;  //!< probe results in this DIAGNOSTICS (saturating)
   std::uint16_t override_on_ = 0;   //!< bit d-1: ADCS2_EN_DRIVER d in force
   std::uint16_t override_off_ = 0;  //!< bit d-1: ADCS2_DIS_DRIVER d in force
+  modes::TestSequence test_seq_{};   //!< read from the store at TEST entry
+  std::uint32_t test_periods_ = 0;   //!< [periods] control periods run in TEST since entry
   Status init_status_ = Status::Ok;
   ModeCounters counters_{};
   Log log_{};

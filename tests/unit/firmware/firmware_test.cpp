@@ -2,6 +2,8 @@
 // scheduler's release/overrun arithmetic, the boot-mode parser and the watchdog policy.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "firmware/adcs1/adcs1_app.hpp"
@@ -71,6 +73,43 @@ void run_app_for(App& app, FakeClock& clock, adcs::TimeUs duration_us) {
   for (; clock.t_us < duration_us; clock.t_us += 1000) {
     app.poll();
   }
+}
+
+// TEST mode on ADCS1 (Table 3.11 controller Manual, Table H.2 test_sequence): the chain
+// commands step i's dipole frac/127 of m_max = 250 * 0.075^2 m^2 * 15.78 mA = 22190.6 uA m^2
+// (BdotConfig::designed, Table 3.8) for exactly its duration at 10 Hz, then nothing.
+TEST(BoardApp, Adcs1TestModeDrivesTheStoredSequenceThenCoilsOff) {
+  FakeClock clock;
+  adcs::fw::Adcs1App a1(clock);
+  ASSERT_EQ(a1.init(), adcs::Status::Ok);
+  adcs::modes::TestSequence q{};
+  q.steps[0] = {{127, 0, -64}, 2};
+  q.steps[1] = {{0, 50, 0}, 1};
+  std::uint8_t b[adcs::modes::kTestSeqSize];
+  adcs::modes::encode(q, b);
+  ASSERT_EQ(a1.modes().store().write(adcs::modes::kRecTestSeq, b, sizeof b), adcs::Status::Ok);
+  run_app_for(a1, clock, 1050000);
+  ASSERT_TRUE(a1.modes().request(clock.t_us, adcs::modes::Mode::Standby).accepted);
+  ASSERT_TRUE(a1.modes().request(clock.t_us, adcs::modes::Mode::Test).accepted);
+  constexpr double kMmax_uAm2 = 250.0 * 0.075 * 0.075 * 0.01578 * 1e6;
+  const double want[2][3] = {{kMmax_uAm2, 0.0, -64.0 / 127.0 * kMmax_uAm2}, {0.0, 50.0 / 127.0 * kMmax_uAm2, 0.0}};
+  int periods[3] = {0, 0, 0};  // step 0, step 1, off
+  for (int k = 0; k < 50; ++k) {
+    run_app_for(a1, clock, 1050000 + (k + 1) * 100000);  // one control slot
+    const auto& tm = a1.telemetry();
+    const int s = k < 20 ? 0 : (k < 30 ? 1 : 2);
+    if (s < 2) {
+      bool match = a1.detumble().enabled() && tm.m_valid;
+      for (int i = 0; i < 3; ++i) match = match && std::abs(tm.m_B_uAm2[i] - want[s][i]) <= 2.0;  // Q24 rounding
+      periods[s] += match ? 1 : 0;
+    } else {
+      periods[2] += a1.detumble().enabled() ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(periods[0], 20);
+  EXPECT_EQ(periods[1], 10);
+  EXPECT_EQ(periods[2], 20);
+  EXPECT_EQ(a1.modes().mode(), adcs::modes::Mode::Test);
 }
 
 TEST(BoardApp, TenHertzControlOneHertzSlowAndWatchdogKicks) {

@@ -31,13 +31,14 @@ struct Rig {
   TimeUs t = 0;
   bool unit_ok[2] = {true, true};
   std::uint32_t k = 0;
+  adcs::modes::Board board = adcs::modes::Board::Adcs1;
 
   void boot(adcs::modes::ResetCause cause, StartMode start = StartMode::Boot) {
     ModeHardware mh;
     mh.nvm = &nvm;
     mh.reset_cause = cause;
     mh.start = start;
-    core = std::make_unique<ModeCore>(adcs::modes::Board::Adcs1, mh);
+    core = std::make_unique<ModeCore>(board, mh);
     ASSERT_EQ(core->init(t), adcs::Status::Ok);
   }
   adcs::drivers::MagCounts sample(int unit) {
@@ -205,6 +206,77 @@ TEST(ModeCore, TelecommandApiReturnsTheMachinesReasons) {
   EXPECT_TRUE(d.accepted);
   EXPECT_EQ(r.core->mode(), Mode::Detumble);
   EXPECT_GE(r.core->counters().commands_rejected, 2U);
+}
+
+// TEST (Table 3.11 controller Manual, Table H.2 test_sequence): a 2-step sequence written to
+// the store drives its dipoles for exactly its durations at 10 Hz, then coils off, TEST held.
+TEST(ModeCore, TestModeRunsTheStoredSequenceThenTurnsTheCoilsOff) {
+  Rig r;
+  r.boot(adcs::modes::ResetCause::PowerOn, StartMode::Detumble);
+  adcs::modes::TestSequence q{};
+  q.steps[0] = {{127, 0, -64}, 2};  // 2 s: +full scale x, -64/127 z
+  q.steps[1] = {{0, 50, 0}, 1};     // 1 s
+  std::uint8_t b[adcs::modes::kTestSeqSize];
+  adcs::modes::encode(q, b);
+  ASSERT_EQ(r.core->store().write(adcs::modes::kRecTestSeq, b, sizeof b), adcs::Status::Ok);
+  ASSERT_TRUE(r.core->request(r.t, Mode::Standby).accepted);
+  EXPECT_FALSE(r.core->decide().test_drive);  // STANDBY: controller None
+  ASSERT_TRUE(r.core->request(r.t, Mode::Test).accepted);
+  int first = 0, second = 0, after = 0, other = 0;
+  for (int p = 0; p < 50; ++p) {
+    const adcs::fw::ModeDecision d = r.core->decide();
+    EXPECT_EQ(d.controller, adcs::modes::Controller::Manual);
+    EXPECT_FALSE(d.detumble);
+    const bool s0 = d.test_drive && d.test_m_B[0] == 127 && d.test_m_B[1] == 0 && d.test_m_B[2] == -64;
+    const bool s1 = d.test_drive && d.test_m_B[0] == 0 && d.test_m_B[1] == 50 && d.test_m_B[2] == 0;
+    if (p < 20 && s0) ++first;
+    else if (p >= 20 && p < 30 && s1) ++second;
+    else if (p >= 30 && !d.test_drive) ++after;
+    else ++other;
+    r.period();
+  }
+  EXPECT_EQ(first, 20);   // 2 s at 10 Hz
+  EXPECT_EQ(second, 10);  // 1 s
+  EXPECT_EQ(after, 20);   // sequence over: nothing driven
+  EXPECT_EQ(other, 0);
+  EXPECT_EQ(r.core->mode(), Mode::Test);  // no rate on ADCS1: the omega_hys3 guard does not fire
+  // A re-entry restarts the sequence from its first step.
+  ASSERT_TRUE(r.core->request(r.t, Mode::Standby).accepted);
+  ASSERT_TRUE(r.core->request(r.t, Mode::Test).accepted);
+  EXPECT_TRUE(r.core->decide().test_drive);
+  EXPECT_EQ(r.core->decide().test_m_B[0], 127);
+}
+
+// IDLE (Table 3.11: no sensor, estimator or controller): nothing sampled, estimated or
+// driven on ADCS2 either; idle_low_power_s (600 s default) after IDLE entry without telecommands the
+// decision carries low_power, and a command clears it.
+TEST(ModeCore, IdleSamplesNothingAndGoesLowPowerAfterTheIdleTimeout) {
+  Rig r;
+  r.board = adcs::modes::Board::Adcs2;
+  r.boot(adcs::modes::ResetCause::PowerOn);
+  const double t_idle = r.run_until(Mode::Idle, 30.0);
+  ASSERT_GE(t_idle, 0.0);
+  const adcs::fw::ModeDecision d = r.core->decide();
+  EXPECT_FALSE(d.sample_mag);
+  EXPECT_FALSE(d.estimate);
+  EXPECT_FALSE(d.detumble);
+  EXPECT_FALSE(d.test_drive);
+  EXPECT_EQ(d.controller, adcs::modes::Controller::None);
+  EXPECT_FALSE(d.low_power);
+  const double t_low = [&] {
+    while (r.t < 700000000) {
+      r.period();
+      if (r.core->decide().low_power) return static_cast<double>(r.t - kPeriod) * 1e-6;
+    }
+    return -1.0;
+  }();
+  EXPECT_NEAR(t_low - t_idle, 600.0, 0.15);  // ModeConfig::idle_low_power_s from IDLE entry
+  EXPECT_EQ(r.core->mode(), Mode::Idle);
+  EXPECT_FALSE(r.core->decide().sample_mag);
+  ASSERT_TRUE(r.core->request(r.t, Mode::Standby).accepted);
+  EXPECT_FALSE(r.core->decide().low_power);
+  EXPECT_TRUE(r.core->decide().sample_mag);  // STANDBY samples again
+  EXPECT_TRUE(r.core->decide().estimate);
 }
 
 }  // namespace
