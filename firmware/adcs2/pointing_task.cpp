@@ -68,8 +68,12 @@ cp::StampedReference PointingTask::select(std::uint8_t id, const modes::ConfigPa
 void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& params, const EstimationTask& est,
                         const DetumbleTelemetry& mag) {
   ++tm_.steps;
-  out_ = cp::PointingOutput{};
+  out_.m_B.value.setZero();  // field by field: a value-initialised Stamped<Vec3f> is uninitialised
+  out_.m_B.valid = false;    // storage for gcc's -Wuninitialized on the target
   out_.m_B.t_us = now_us;
+  out_.tau_des_B.setZero();
+  out_.error_rad = 0.0F;
+  out_.saturated_axes = 0;
   tm_.point_ref = params.point_ref;
   tm_.saturated_axes = 0;
   if (!active) {

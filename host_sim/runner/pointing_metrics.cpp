@@ -110,14 +110,14 @@ void PointingMetrics::write(nlohmann::ordered_json& j) const {
   j["acquisition_time_s"] = acquired_t_ >= 0.0 ? nlohmann::ordered_json(acquired_t_ - entry_t_) : nlohmann::ordered_json(nullptr);
   std::vector<double> err[2], eul[2][3], know, ctrl;
   for (const Sample& s : samples_) {
+    if (s.know_deg >= 0.0) {  // every sample in POINTING with a valid reference
+      know.push_back(s.know_deg);
+      ctrl.push_back(s.ctrl_deg);
+    }
     if (acquired_t_ < 0.0 || s.t < acquired_t_) continue;
     const int k = s.sunlit ? 0 : 1;
     err[k].push_back(s.err_deg);
     for (int i = 0; i < 3; ++i) eul[k][i].push_back(s.euler_deg[i]);
-    if (s.know_deg >= 0.0) {
-      know.push_back(s.know_deg);
-      ctrl.push_back(s.ctrl_deg);
-    }
   }
   nlohmann::ordered_json pe, pu;
   const char* names[2] = {"sunlit", "eclipse"};

@@ -12,7 +12,8 @@
 //                                 illumination ≥ 0.5
 //   pointing_euler_two_sigma_deg  {sunlit, eclipse}: per axis [roll, pitch, yaw] two_sigma of
 //                                 |Euler 1-2-3 angles of q_BR| (the seed states §6.6.1 per axis)
-//   pointing_knowledge_error_deg  {p95, max}: estimate vs truth, same samples (what limits it)
+//   pointing_knowledge_error_deg  {p95, max}: estimate vs truth, every sample in POINTING with a
+//                                 valid reference (not gated by acquisition)
 //   pointing_control_error_deg    {p95, max}: estimate vs reference (the controller's own view)
 //   avg_power_mW_pointing         coils + drivers averaged over the time in POINTING
 //   pointing_error_by_ref_deg     {"1".."6": {p95, two_sigma, max, mean, n}}: every sample with a
