@@ -73,6 +73,24 @@ adcs::sim::DeviceTruth static_truth(double t_s, int rate_mdps) {
   return d;
 }
 
+/// One main-loop pass at board time t_us on the fixed truth. The actuation edges of the
+/// current period (coils off, magnetometer window) that fall in (from_us, t_us) get a pass at
+/// their exact board time first, as the simulator's runner does: with 5 ms passes alone the
+/// magnetometer could be read while a coil is still on, and the FDI would call it noisy.
+void poll_through(adcs::sim::FirmwareNode& fw, adcs::TimeUs from_us, adcs::TimeUs t_us, int rate_mdps) {
+  const adcs::drivers::ActuationWindow w = fw.window();
+  if (w.valid) {
+    for (const adcs::TimeUs e : {w.t_off_us, w.t_measure_us}) {
+      if (e > from_us && e < t_us) {
+        fw.board().update_truth(static_truth(static_cast<double>(e) * 1e-6, rate_mdps));
+        fw.poll_at(e);
+      }
+    }
+  }
+  fw.board().update_truth(static_truth(static_cast<double>(t_us) * 1e-6, rate_mdps));
+  fw.poll_at(t_us);
+}
+
 void print_transitions(const adcs::sim::FirmwareNode& fw, std::size_t& shown, std::size_t& faults) {
   for (const auto& f = fw.fdi_events(); faults < f.size(); ++faults) {
     std::fprintf(stderr, "adcs_node: %s t=%.1f s FDI kind %u unit %u detail %u\n", fw.name(), f[faults].t_s,
@@ -150,8 +168,7 @@ int run(const Options& o, char** argv) {
     const std::string m = fw->mode();
     if (m != "off" && m != "diagnostics" && k > 0) break;
     boot_us += 5000;
-    fw->board().update_truth(static_truth(static_cast<double>(boot_us) * 1e-6, o.rate_mdps));
-    fw->poll_at(boot_us);
+    poll_through(*fw, boot_us - 5000, boot_us, o.rate_mdps);
   }
   t0 = std::chrono::steady_clock::now();
   adcs::sim::BusNode node(*fw, *bus, cfg);
@@ -171,12 +188,13 @@ int run(const Options& o, char** argv) {
   std::fflush(stdout);
   std::size_t shown = 0, faults = 0;
   adcs::node::Request req = adcs::node::Request::None;
+  adcs::TimeUs last_us = boot_us;
   while (g_stop == 0 && req == adcs::node::Request::None) {
     pollfd pfd{bus->fd(), POLLIN, 0};
     (void)::poll(&pfd, 1, 5);  // 5 ms: the 10 Hz slot is released on time, replies are prompt
     const adcs::TimeUs t = now_us();
-    fw->board().update_truth(static_truth(static_cast<double>(t) * 1e-6, o.rate_mdps));
-    fw->poll_at(t);
+    poll_through(*fw, last_us, t, o.rate_mdps);
+    last_us = t;
     req = node.step(t);
     print_transitions(*fw, shown, faults);
   }
