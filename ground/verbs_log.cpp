@@ -25,12 +25,29 @@ std::string mode_name(std::uint8_t m) {
   return m < dict::kNumStates ? dict::kStateNames[m] : "?";
 }
 
-std::string csv_row(std::uint32_t seq, const node::LogFields& f) {
-  char b[200];
-  std::snprintf(b, sizeof b, "%u,%u.%03u,%u,%u,%s,%.3f,%d,%d,%u,%u,%u\n", seq, f.uptime_ms / 1000u,
-                f.uptime_ms % 1000u, f.unix_s, f.mode, mode_name(f.mode).c_str(), f.omega_mdps / 1000.0,
-                f.rate_valid ? 1 : 0, f.time_valid ? 1 : 0, f.control_cycles, f.commands_accepted, f.boot_count);
-  return b;
+// One CSV row per sample of a record (host_sim/node/log_wire.hpp): the counts are the
+// sample's own, the other columns the block's latest values.
+std::string csv_rows(std::uint32_t seq, const node::LogBlock& b) {
+  std::string out;
+  for (std::size_t k = 0; k < b.n; ++k) {
+    const std::uint32_t t_ms = b.uptime_ms + static_cast<std::uint32_t>(k) * b.period_ms;
+    char m[2][40];
+    for (std::size_t u = 0; u < 2u; ++u) {
+      const std::int16_t* c = b.mag_counts[k][u];
+      const bool ok = c[0] != node::kMagInvalid;
+      std::snprintf(m[u], sizeof m[u], "%d,%d,%d,%d", ok ? 1 : 0, ok ? c[0] : 0, ok ? c[1] : 0, ok ? c[2] : 0);
+    }
+    char r[400];
+    std::snprintf(r, sizeof r,
+                  "%u,%zu,%u.%03u,%u,%u,%s,%u,%d,%d,%d,%s,%s,%.5f,%.5f,%.5f,%.5f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f\n", seq, k,
+                  t_ms / 1000u, t_ms % 1000u, b.unix_s, b.mode, mode_name(b.mode).c_str(), b.faults, b.rate_valid ? 1 : 0,
+                  b.time_valid ? 1 : 0, b.est_valid ? 1 : 0, m[0], m[1], b.q_BN_q15[0] / 32767.0, b.q_BN_q15[1] / 32767.0,
+                  b.q_BN_q15[2] / 32767.0, b.q_BN_q15[3] / 32767.0, b.omega_BN_B_mdps[0] / 1000.0,
+                  b.omega_BN_B_mdps[1] / 1000.0, b.omega_BN_B_mdps[2] / 1000.0, b.dipole_e4Am2[0] * 1e-4,
+                  b.dipole_e4Am2[1] * 1e-4, b.dipole_e4Am2[2] * 1e-4);
+    out += r;
+  }
+  return out;
 }
 
 std::string quoted(const std::string& s) {
@@ -60,7 +77,9 @@ std::string plot(const std::string& csv, const std::string& png, std::string& no
 }  // namespace
 
 const char* kLogCsvHeader =
-    "seq,uptime_s,unix_s,mode,mode_name,omega_dps,rate_valid,time_valid,control_cycles,commands_accepted,boot_count\n";
+    "seq,sample,uptime_s,unix_s,mode,mode_name,faults,rate_valid,time_valid,est_valid,"
+    "mag0_valid,mag0_x,mag0_y,mag0_z,mag1_valid,mag1_x,mag1_y,mag1_z,q_w,q_x,q_y,q_z,"
+    "omega_x_dps,omega_y_dps,omega_z_dps,dipole_x_Am2,dipole_y_Am2,dipole_z_Am2\n";
 
 int verb_log_dump(Session& s, const std::string& node, const std::string& source, const std::string& out_dir,
                   bool make_plot) {
@@ -70,7 +89,7 @@ int verb_log_dump(Session& s, const std::string& node, const std::string& source
   std::ostringstream csv;
   csv << kLogCsvHeader;
   std::uint32_t cursor = 0, span = 0;
-  std::size_t rows = 0;
+  std::size_t rows = 0, records = 0;
   for (std::size_t guard = 0; guard < 100000; ++guard) {
     const csp::Packet r = s.transact(n, dict::kDumpPort, {src, static_cast<std::uint8_t>(cursor >> 24),
                                      static_cast<std::uint8_t>(cursor >> 16), static_cast<std::uint8_t>(cursor >> 8),
@@ -89,9 +108,11 @@ int verb_log_dump(Session& s, const std::string& node, const std::string& source
     }
     for (std::size_t i = 0; i < k; ++i) {
       const std::uint8_t* rec = r.data + node::kLogReplyHeader + i * node::kLogWireRecord;
-      csv << csv_row(node::get_be(rec, 4), node::decode_log(rec + 4));
+      const node::LogBlock b = node::decode_block(rec + 4);
+      csv << csv_rows(node::get_be(rec, 4), b);
+      rows += b.n;
     }
-    rows += k;
+    records += k;
     if (next >= span || next == cursor) {
       break;
     }
@@ -99,7 +120,7 @@ int verb_log_dump(Session& s, const std::string& node, const std::string& source
   }
   if (out_dir.empty() || out_dir == "-") {
     if (s.opt.json) {
-      s.emit({{"node", n.name}, {"source", source}, {"rows", rows}, {"span_slots", span}, {"csv", csv.str()}}, "");
+      s.emit({{"node", n.name}, {"source", source}, {"rows", rows}, {"records", records}, {"span_slots", span}, {"csv", csv.str()}}, "");
     } else {
       std::cout << csv.str();
     }
@@ -115,9 +136,9 @@ int verb_log_dump(Session& s, const std::string& node, const std::string& source
   }
   std::string note;
   const std::string png = make_plot && rows > 0 ? plot(base + ".csv", base + ".png", note) : "";
-  nlohmann::json j{{"node", n.name}, {"source", source}, {"rows", rows}, {"span_slots", span}, {"csv", base + ".csv"}};
+  nlohmann::json j{{"node", n.name}, {"source", source}, {"rows", rows}, {"records", records}, {"span_slots", span}, {"csv", base + ".csv"}};
   j["plot"] = png.empty() ? nlohmann::json(nullptr) : nlohmann::json(png);
-  std::string text = std::to_string(rows) + " " + source + " records from " + n.name + " written to " + base + ".csv";
+  std::string text = std::to_string(rows) + " samples in " + std::to_string(records) + " " + source + " records from " + n.name + " written to " + base + ".csv";
   if (!png.empty()) {
     text += ", plot " + png;
   } else if (!note.empty()) {

@@ -19,7 +19,7 @@
 
 namespace adcs::modes {
 
-inline constexpr std::size_t kLogPayload = 22;                  //!< [byte] caller's record body
+inline constexpr std::size_t kLogPayload = 151;                 //!< [byte] caller's record body (node: log_wire.hpp)
 inline constexpr std::size_t kSlotSize = 6 + kLogPayload + 4;    //!< [byte] one flash slot
 inline constexpr std::uint16_t kLogMagic = 0x4C47;
 

@@ -39,7 +39,7 @@ struct NodeConfig {
   const std::uint8_t* root_key = nullptr;  //!< modes::kKeySize bytes (flash provisioning area), nullptr: none
 };
 
-inline constexpr std::size_t kSampleRows = 128;  //!< SAMPLE capture capacity (3.3 KB RAM)
+inline constexpr std::size_t kSampleRows = 128;  //!< SAMPLE capture capacity (128 x 155 B = 19.8 KB RAM)
 
 enum class Request : std::uint8_t { None, Reboot, Shutdown };
 
@@ -103,7 +103,7 @@ class NodeCore {
   void record_rows(std::uint64_t now_us);
   void start_sample(std::uint64_t now_us);
   void step_log(std::uint64_t now_us);
-  LogFields log_fields(std::uint64_t now_us) const;
+  void add_log_sample(LogBlock& b, std::uint64_t now_us, std::uint32_t period_ms) const;
   void handle_log_dump(const csp::Packet& req, csp::Packet& reply);
 
   NodeConfig cfg_;
@@ -127,6 +127,7 @@ class NodeCore {
   modes::SampleCapture<kSampleRows> sample_{};
   std::uint32_t log_period_ms_ = 1000;  //!< [ms]
   std::uint64_t next_log_us_ = 0;
+  LogBlock block_{};                    //!< ring-log record being filled
 };
 
 }  // namespace adcs::node

@@ -9,41 +9,39 @@ namespace adcs::node {
 Status NodeCore::attach_log(hal::ExternalFlash& flash, const modes::RingLogConfig& cfg, std::uint32_t period_ms) {
   log_period_ms_ = period_ms == 0u ? 1000u : period_ms;
   next_log_us_ = 0;
+  block_.n = 0;
   return log_.mount(flash, cfg);
 }
 
-LogFields NodeCore::log_fields(std::uint64_t now_us) const {
-  LogFields f;
-  f.uptime_ms = static_cast<std::uint32_t>(now_us / 1000u);
+// Start a block at this pass and add the latest LogInputs as its next sample.
+void NodeCore::add_log_sample(LogBlock& b, std::uint64_t now_us, std::uint32_t period_ms) const {
   const fw::TcRamState& ram = target_.ram();
-  const modes::RateInput w = target_.rate();
-  f.unix_s = static_cast<std::uint32_t>(ram.unix_ms(static_cast<TimeUs>(now_us)) / 1000u);
-  f.mode = static_cast<std::uint8_t>(mode());
-  f.rate_valid = w.valid;
-  f.time_valid = ram.time_valid;
-  f.omega_mdps = w.valid ? w.omega_mdps : 0;  // 0 with rate_valid = 0
-  f.control_cycles = sys_.app != nullptr ? sys_.app->control_cycles : 0u;
-  f.commands_accepted = static_cast<std::uint16_t>(tc_.counters().accepted);
-  f.boot_count = static_cast<std::uint16_t>(target_.core().persist().boot_count);
-  return f;
+  if (b.n == 0u) {
+    const auto unix_s = static_cast<std::uint32_t>(ram.unix_ms(static_cast<TimeUs>(now_us)) / 1000u);
+    begin_block(b, static_cast<std::uint32_t>(now_us / 1000u), unix_s, period_ms);
+  }
+  add_sample(b, log_in_, static_cast<std::uint8_t>(mode()), target_.rate().valid, ram.time_valid);
 }
 
-// One record per log period into flash (when attached) and, while SAMPLE runs, at the
-// capture's period into RAM.
+// Samples at the log period into a block that is appended to flash once it holds one second
+// (10 samples at 10 Hz, 1 at 1 Hz); while SAMPLE runs, one 1-sample block per capture period.
 void NodeCore::step_log(std::uint64_t now_us) {
   const std::uint64_t now_ms = now_us / 1000u;
-  const bool log_due = log_.mounted() && now_us >= next_log_us_;
-  const bool sample_due = sample_.due(now_ms);
-  if (!log_due && !sample_due) {
-    return;
-  }
   std::uint8_t p[modes::kLogPayload];
-  encode_log(log_fields(now_us), p);
-  if (log_due) {
+  if (log_.mounted() && now_us >= next_log_us_) {
     next_log_us_ = now_us + 1000u * static_cast<std::uint64_t>(log_period_ms_);
-    (void)log_.append(p);  // a failed write is counted by the log and skipped
+    add_log_sample(block_, now_us, log_period_ms_);
+    const std::uint32_t per_block = log_period_ms_ >= 1000u ? 1u : 1000u / log_period_ms_;
+    if (block_.n >= (per_block > kLogBlockMax ? kLogBlockMax : per_block)) {
+      encode_block(block_, p);
+      block_.n = 0;
+      (void)log_.append(p);  // a failed write is counted by the log and skipped
+    }
   }
-  if (sample_due) {
+  if (sample_.due(now_ms)) {
+    LogBlock one;
+    add_log_sample(one, now_us, sample_.period_ms());
+    encode_block(one, p);
     sample_.push(p, now_ms);
   }
 }

@@ -61,7 +61,23 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path, std::str
   return rows;
 }
 
-enum Col { kSeq, kUptime, kUnix, kMode, kModeName, kOmega, kRateValid, kTimeValid, kCycles, kAccepted, kBoot, kNCols };
+enum Col {
+  kSeq, kSample, kUptime, kUnix, kMode, kModeName, kFaults, kRateValid, kTimeValid, kEstValid,
+  kMag0Valid, kMag0X, kMag0Y, kMag0Z, kMag1Valid, kMag1X, kMag1Y, kMag1Z,
+  kQw, kQx, kQy, kQz, kOmegaX, kOmegaY, kOmegaZ, kDipoleX, kDipoleY, kDipoleZ, kNCols
+};
+
+// The node's static truth field (host_sim/node/node_main.cpp static_truth): b_B = (20, 10,
+// -39) uT = (200, 100, -390) counts at 1 count = 100 nT (drivers/magnetometer/hmc6343.hpp),
+// plus the board's permanent magnet at each unit's position (host_sim/devices/sim_board.cpp;
+// measured +51 counts on unit 0 z): bound 80 counts = 8 uT per axis.
+void expect_field(const std::vector<std::string>& r, int valid_col) {
+  ASSERT_EQ(r[valid_col], "1");
+  const double want[3] = {200.0, 100.0, -390.0};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(std::stod(r[valid_col + 1 + k]), want[k], 80.0) << "axis " << k << " col " << valid_col;
+  }
+}
 
 class LogE2e : public ::testing::Test {
  protected:
@@ -132,31 +148,35 @@ class LogE2e : public ::testing::Test {
 };
 
 const char* kHeader =
-    "seq,uptime_s,unix_s,mode,mode_name,omega_dps,rate_valid,time_valid,control_cycles,commands_accepted,boot_count";
+    "seq,sample,uptime_s,unix_s,mode,mode_name,faults,rate_valid,time_valid,est_valid,"
+    "mag0_valid,mag0_x,mag0_y,mag0_z,mag1_valid,mag1_x,mag1_y,mag1_z,q_w,q_x,q_y,q_z,"
+    "omega_x_dps,omega_y_dps,omega_z_dps,dipole_x_Am2,dipole_y_Am2,dipole_z_Am2";
 
 TEST_F(LogE2e, RingLogDownloadHoldsOneRecordPerSecondInOrder) {
-  ASSERT_EQ(ground("send adcs2 SAMPLE 2").rc, 0);  // one accepted command, seen in the log
   std::string header;
-  const auto rows = download_until("log", [](const auto& r) {
-    return r.size() >= 3 && r.back().size() == kNCols && r.back()[kAccepted] == "1";
-  }, header);
+  const auto rows = download_until("log", [](const auto& r) { return r.size() >= 3; }, header);
   EXPECT_EQ(header, kHeader);
   ASSERT_GE(rows.size(), 3u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), static_cast<std::size_t>(kNCols));
     EXPECT_EQ(std::stoul(rows[i][kSeq]), i + 1) << "no gap, oldest first";
+    EXPECT_EQ(rows[i][kSample], "0");                  // ADCS2 1 Hz: one sample per record
     EXPECT_EQ(rows[i][kModeName], "IDLE");             // diagnostics pass, nobody commanded a mode
-    EXPECT_EQ(rows[i][kOmega], "0.100");               // --rate-mdps 100
-    EXPECT_EQ(rows[i][kRateValid], "1");
+    EXPECT_EQ(rows[i][kRateValid], "1");               // --rate-mdps 100
     EXPECT_EQ(rows[i][kTimeValid], "0");               // no TIME_SYNC
     EXPECT_EQ(rows[i][kUnix], "0");
-    EXPECT_EQ(rows[i][kBoot], "1");                    // first boot of a fresh EEPROM
+    EXPECT_EQ(rows[i][kFaults], "0");
+    expect_field(rows[i], kMag0Valid);                 // raw counts of both units
+    expect_field(rows[i], kMag1Valid);
+    if (rows[i][kEstValid] == "1") {                   // |q| = 1 within Q15 rounding
+      double n2 = 0.0;
+      for (int k = kQw; k <= kQz; ++k) n2 += std::stod(rows[i][k]) * std::stod(rows[i][k]);
+      EXPECT_NEAR(n2, 1.0, 1e-3);
+    }
     if (i > 0) {                                       // ADCS2 log period 1 s (H.2.4: 1 Hz)
       EXPECT_GE(std::stod(rows[i][kUptime]) - std::stod(rows[i - 1][kUptime]), 0.999);
-      EXPECT_GE(std::stoul(rows[i][kCycles]), std::stoul(rows[i - 1][kCycles]));
     }
   }
-  EXPECT_EQ(rows.back()[kAccepted], "1");
 }
 
 TEST_F(LogE2e, SampleCapturesDurationSecondsThenStops) {
@@ -181,7 +201,8 @@ TEST_F(LogE2e, SampleCapturesDurationSecondsThenStops) {
   EXPECT_EQ(rows[0][kSeq], "1");
   EXPECT_EQ(rows[1][kSeq], "2");
   EXPECT_GE(std::stod(rows[1][kUptime]) - std::stod(rows[0][kUptime]), 0.999);  // 1 s period
-  EXPECT_EQ(rows[0][kAccepted], "1");  // recorded after SAMPLE itself was accepted
+  expect_field(rows[0], kMag0Valid);  // the same content as the ring log
+  expect_field(rows[1], kMag1Valid);
 }
 
 TEST_F(LogE2e, PlotWhenDebianMatplotlibIsPresent) {

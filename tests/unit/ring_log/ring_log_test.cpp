@@ -10,8 +10,8 @@
 namespace adcs::modes {
 namespace {
 
-// 512-byte sectors: 16 slots each; region of 4 sectors at sector 2 = 64 slots.
-constexpr std::size_t kSector = 512;
+// Sectors of exactly 16 slots (16 x 161 B); region of 4 sectors at sector 2 = 64 slots.
+constexpr std::size_t kSector = 16 * kSlotSize;
 constexpr std::size_t kPerSector = kSector / kSlotSize;
 constexpr RingLogConfig kCfg{2, 4};
 
@@ -176,7 +176,8 @@ TEST(RingLog, SeedSizes) {
   sim::SimExternalFlash f;  // 2 MiB
   RingLog log;
   ASSERT_EQ(log.mount(f, {0, log_sectors_for(1300000, 4096)}), Status::Ok);
-  EXPECT_EQ(log.capacity(), 318u * (4096 / kSlotSize));  // 40,704 records
+  EXPECT_EQ(kSlotSize, 161u);                             // 6 + 151 + 4
+  EXPECT_EQ(log.capacity(), 318u * 25u);                  // 7950 slots of 10 samples
 }
 
 }  // namespace
