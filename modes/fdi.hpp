@@ -127,7 +127,7 @@ enum class FdiEventKind : std::uint8_t { MagFault, GyroFault, CoilFault, MagSwit
 struct FdiEvent {
   FdiEventKind kind = FdiEventKind::MagFault;
   std::uint8_t unit = 0;    //!< magnetometer unit or driver index 0..8 (DriverSwitched: mask bits 0-7)
-  std::uint8_t detail = 0;  //!< SensorFault / CoilFault value, or the new unit (DriverSwitched: mask bit 8)
+  std::uint8_t detail = 0;  //!< SensorFault / CoilFault value, or the unit switched to (DriverSwitched: mask bit 8)
 };
 
 struct SupervisorConfig {
