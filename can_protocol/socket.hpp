@@ -51,7 +51,7 @@ class PacketQueue {
 struct Connection;
 
 /// A bound port. Connection-less (kConnLess): packets queue here and are read with recv().
-/// Connection-oriented: each new (peer, peer port) pair opens a Connection that accept()
+/// Connection-oriented: each first-seen (peer, peer port) pair opens a Connection that accept()
 /// hands out; its packets queue on the connection.
 class Socket {
  public:

@@ -6,9 +6,9 @@
 //   [0] magic 0xA5  [1] record id  [2] layout version  [3] flags  [4..7] sequence number
 //   [8..9] payload length  [10..] payload  [..+4] CRC-32 of everything before it.
 // Update (atomic per value): sequence + 1, then copy 0, copy 1, copy 2, page by page. A power
-// cut tears at most one copy (CRC fails); the others hold the old or the new sequence, and the
+// cut tears at most one copy (CRC fails); the others hold the old or the updated sequence, and the
 // reader takes the CRC-valid copy with the newest sequence (serial-number comparison), so every
-// value reads back old or new. Repair: copies that are invalid or stale are rewritten with the
+// value reads back old or updated. Repair: copies that are invalid or stale are rewritten with the
 // chosen value; each repair is an event. Scrubbing: scrub_step() checks one record per call.
 // Beyond repair (no CRC-valid copy, or the valid copies disagree with no majority, or a layout
 // version mismatch): ordinary records fall back to their defaults (event); security records

@@ -31,7 +31,7 @@ void feed(HmacSha256& mac, std::uint8_t key_id, std::uint64_t seq, const TcFrame
   mac.update(f.payload, body_len);
 }
 
-/// Key-wrap pad HMAC(K_root, "AKW1" | seq(8, BE) | new key id): unique per accepted seq.
+/// Key-wrap pad HMAC(K_root, "AKW1" | seq(8, BE) | next key id): unique per accepted seq.
 void key_pad(HmacSha256& root, std::uint64_t seq, std::uint8_t new_key_id, std::uint8_t pad[kSha256Digest]) {
   std::uint8_t msg[4 + 8 + 1] = {'A', 'K', 'W', '1'};
   put_be64(msg + 4, seq);

@@ -12,9 +12,9 @@
 //                       body_len(2, BE) | body)[0..15]
 // Re-keying (docs/MODES.md): a command authenticated like any other but with the ROOT key
 // (key id 0xFF; K_root lives in write-protected flash, provisioned before launch, never in the
-// EEPROM or telemetry). Body (41 bytes): new key id (1..254) | seq floor (8, BE) |
-//   wrapped key (32) = new key XOR HMAC-SHA-256(K_root, "AKW1" | seq(8, BE) | new key id).
-// It stores the new key and sets the replay counter to max(seq, floor); it also recovers from
+// EEPROM or telemetry). Body (41 bytes): next key id (1..254) | seq floor (8, BE) |
+//   wrapped key (32) = next key XOR HMAC-SHA-256(K_root, "AKW1" | seq(8, BE) | next key id).
+// It stores the next key and sets the replay counter to max(seq, floor); it also recovers from
 // "security lost".
 #pragma once
 #include <cstddef>

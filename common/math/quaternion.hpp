@@ -181,8 +181,8 @@ T angle_between(const Quat<T>& q_BN, const Quat<T>& q_RN) {
   return T(2) * std::atan2(e.vec().norm(), e.w);
 }
 
-/// Euler angles 1-2-3 (roll φ about x, then pitch θ about the new y, then yaw ψ about the
-/// new z) for reporting only: dcm_BN = R3(ψ) R2(θ) R1(φ). Returns (φ, θ, ψ) [rad];
+/// Euler angles 1-2-3 (roll φ about x, then pitch θ about the rotated y, then yaw ψ about the
+/// rotated z) for reporting only: dcm_BN = R3(ψ) R2(θ) R1(φ). Returns (φ, θ, ψ) [rad];
 /// θ in [−π/2, π/2]. Near θ = ±90° φ and ψ are not separable (gimbal lock).
 template <class T>
 Vec3<T> to_euler123(const Quat<T>& q_BN) {

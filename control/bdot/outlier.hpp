@@ -6,7 +6,7 @@
 // Per axis: the incoming sample is compared with the median of the last N accepted values
 // (insertion sort of at most kMaxWindow values). |x − median| > threshold replaces x by the
 // median. A genuine step (e.g. a change of magnetometer) would be rejected forever, so after
-// N/2 + 1 consecutive replacements on an axis the window is re-seeded with the new value.
+// N/2 + 1 consecutive replacements on an axis the window is re-seeded with the latest value.
 // The window holds accepted (possibly replaced) values, so one outlier never pollutes it.
 #pragma once
 #include <cstdint>

@@ -213,7 +213,7 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in, bool gyro_is_measureme
   o.residual.setZero();
   o.innovation_var.setZero();
   o.blocks = 0;
-  // Steps 2.2–2.7: eclipse, new-sample and finiteness gating per block.
+  // Steps 2.2–2.7: eclipse, fresh-sample and finiteness gating per block.
   const bool sun_ok = usable_dir(in.sun_B) && usable_dir(in.sun_N);
   const bool mag_ok = usable_dir(in.mag_B_nT) && usable_dir(in.mag_N_nT);
   const bool gyr_ok = finite(in.omega_meas_B);

@@ -8,7 +8,7 @@
 // inverse(q̄))) (Eq. 6.3/6.4, half-angle units, so the seed's Q/P0 apply unchanged), δω, δb.
 // Scaled symmetric sigma points, 2L+1 of them, λ = α²(L+κ) − L (Eq. 5.18–5.26).
 // Measurements (M = 9): sun unit vector, magnetometer unit vector, gyro rate (Table 6.1
-// 2.4–2.7), each block gated by eclipse / new-sample flag / finiteness; a gated block gets
+// 2.4–2.7), each block gated by eclipse / fresh-sample flag / finiteness; a gated block gets
 // zero residual and zero gain (the seed's step 2.6 hard-coding, without the wasted work).
 // Magnetometer model with bias: h = normalise(A(q) B_N + b_mag); gyro: h = ω + b_gyro.
 // Magnetometer-bias rows of the gain are zeroed unless the sun block is active (§6.3.3),
