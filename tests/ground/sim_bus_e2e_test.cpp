@@ -22,24 +22,9 @@
 
 namespace {
 
-struct Out {
-  int rc = -1;
-  std::string out;
-  nlohmann::json json() const { return nlohmann::json::parse(out.substr(0, out.find('\n')), nullptr, false); }
-};
+using Out = adcs::test::ground::GroundOut;
 
-Out run(const std::string& args) {
-  const std::string cmd = std::string(ADCS_GROUND_BIN) + " " + args + " 2>/dev/null";
-  Out r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+Out run(const std::string& args) { return adcs::test::ground::run_tool(ADCS_GROUND_BIN, args); }
 
 class SimBusE2e : public ::testing::Test {
  protected:

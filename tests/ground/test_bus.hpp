@@ -6,9 +6,13 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/file.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace adcs::test::ground {
 
@@ -39,6 +43,27 @@ inline std::string read_first_line(int fd) {
   }
   ::close(fd);
   return got;
+}
+
+/// Exit code and stdout of one tool run (stderr dropped); json() parses the first line.
+struct GroundOut {
+  int rc = -1;
+  std::string out;
+  nlohmann::json json() const { return nlohmann::json::parse(out.substr(0, out.find('\n')), nullptr, false); }
+};
+
+/// Runs `bin args` through popen and collects its stdout and exit code.
+inline GroundOut run_tool(const std::string& bin, const std::string& args) {
+  const std::string cmd = bin + " " + args + " 2>/dev/null";
+  GroundOut r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
 }
 
 }  // namespace adcs::test::ground
