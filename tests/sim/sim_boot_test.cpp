@@ -18,6 +18,7 @@
 
 #include "host_sim/runner/runner.hpp"
 #include "host_sim/scenario/scenario.hpp"
+#include "tests/sim/fault_entry.hpp"
 #include "tests/support/verify.hpp"
 
 namespace {
@@ -37,14 +38,7 @@ Json run(const Scenario& sc) {
   return adcs::sim::run_simulation(sc, o);
 }
 
-Fault fault(double t, const char* kind, const std::string& target, double value) {
-  Fault f;
-  f.t_s = t;
-  f.kind = kind;
-  f.target = target;
-  f.value = value;
-  return f;
-}
+using adcs::test::fault;
 
 /// Random faults of run i: i % 3 resets/brown-outs, 1..3 dropouts (some just after a reset).
 void random_faults(Scenario& sc, int i, std::mt19937_64& rng) {

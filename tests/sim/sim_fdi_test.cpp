@@ -18,6 +18,7 @@
 #include "host_sim/devices/sim_board.hpp"
 #include "host_sim/runner/runner.hpp"
 #include "host_sim/scenario/scenario.hpp"
+#include "tests/sim/fault_entry.hpp"
 #include "tests/support/verify.hpp"
 
 namespace {
@@ -29,14 +30,7 @@ using Json = nlohmann::ordered_json;
 const std::string kBoot = std::string(ADCS_SOURCE_DIR) + "/host_sim/scenarios/boot.toml";
 constexpr double kDetect_s = 30.0;  // [s] detection bound asserted (3 trials per driver, 1 probe/s)
 
-Fault fault(double t, const char* kind, const std::string& target, double value) {
-  Fault f;
-  f.t_s = t;
-  f.kind = kind;
-  f.target = target;
-  f.value = value;
-  return f;
-}
+using adcs::test::fault;
 
 Json run(const Scenario& sc) {
   adcs::sim::RunOptions o;
