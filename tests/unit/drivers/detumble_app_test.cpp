@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "fakes.hpp"
+#include "fake_board.hpp"
 #include "firmware/adcs1/adcs1_app.hpp"
 #include "firmware/adcs2/adcs2_app.hpp"
 
@@ -65,14 +65,7 @@ struct Board {
     }
   }
 
-  adcs::fw::BoardHardware hw() {
-    adcs::fw::BoardHardware h{clock, arb};
-    h.mag_bus[0] = &bus[0];
-    h.mag_bus[1] = &bus[1];
-    for (int i = 0; i < 3; ++i) h.coils.pwm[i] = &pwm[i];
-    for (int i = 0; i < 9; ++i) h.coils.enable[i] = &en[i];
-    return h;
-  }
+  adcs::fw::BoardHardware hw() { return fakes::board_hardware(clock, arb, bus, pwm, en); }
   void set_fault(int unit, Fault f) {
     fault[unit] = f;
     bus[unit].nack_reads = f == Fault::kNackRead;

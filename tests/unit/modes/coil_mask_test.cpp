@@ -17,7 +17,7 @@
 #include "firmware/common/mode_core.hpp"
 #include "hal/nvm.hpp"
 #include "modes/fdi.hpp"
-#include "tests/unit/drivers/fakes.hpp"
+#include "tests/unit/drivers/fake_board.hpp"
 
 namespace {
 
@@ -101,14 +101,7 @@ struct Rig {
     c[1] = static_cast<std::int16_t>(std::lround(-200.0 * std::sin(a) + 50.0 * std::cos(a)));
     c[2] = 300;
   }
-  adcs::fw::BoardHardware hw() {
-    adcs::fw::BoardHardware h{clock, arb};
-    h.mag_bus[0] = &bus[0];
-    h.mag_bus[1] = &bus[1];
-    for (int i = 0; i < 3; ++i) h.coils.pwm[i] = &pwm[i];
-    for (int i = 0; i < 9; ++i) h.coils.enable[i] = &en[i];
-    return h;
-  }
+  adcs::fw::BoardHardware hw() { return fakes::board_hardware(clock, arb, bus, pwm, en); }
   std::uint16_t mask() const {
     std::uint16_t m = 0;
     for (int i = 0; i < 9; ++i) m = static_cast<std::uint16_t>(m | (en[i].level ? 1U << i : 0U));
@@ -177,14 +170,7 @@ struct ProbeRig {
       }
     }
   }
-  adcs::fw::BoardHardware hw() {
-    adcs::fw::BoardHardware h{clock, arb};
-    h.mag_bus[0] = &bus[0];
-    h.mag_bus[1] = &bus[1];
-    for (int i = 0; i < 3; ++i) h.coils.pwm[i] = &pwm[i];
-    for (int i = 0; i < 9; ++i) h.coils.enable[i] = &en[i];
-    return h;
-  }
+  adcs::fw::BoardHardware hw() { return fakes::board_hardware(clock, arb, bus, pwm, en); }
   void run(adcs::fw::Adcs1App& app, TimeUs until_us) {
     for (; clock.t_us < until_us; clock.t_us += 1000) app.poll();
   }
