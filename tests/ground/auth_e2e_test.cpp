@@ -41,20 +41,10 @@ class AuthE2e : public ::testing::Test {
     for (std::size_t i = 0; i < key_.key.size(); ++i) key_.key[i] = static_cast<std::uint8_t>(0x11 * i + 3);
     key_.id = 1;
     adcs::ground::write_key_file(key_path_, key_);
-    int fds[2];
-    ASSERT_EQ(::pipe(fds), 0);
-    pid_ = ::fork();
-    ASSERT_GE(pid_, 0);
-    if (pid_ == 0) {
-      ::dup2(fds[1], 1);
-      ::close(fds[0]);
-      const std::string bus = "udp:" + std::to_string(port_);
-      ::execl(ADCS_NODE_BIN, ADCS_NODE_BIN, "--board", "adcs2", "--bus", bus.c_str(), "--provision-key",
-              key_path_.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    ::close(fds[1]);
-    const std::string got = adcs::test::ground::read_first_line(fds[0]);
+    const std::string got = adcs::test::ground::spawn(
+        {ADCS_NODE_BIN, "--board", "adcs2", "--bus", "udp:" + std::to_string(port_), "--provision-key", key_path_},
+        pid_);
+    ASSERT_GT(pid_, 0);
     ASSERT_NE(got.find("key_id=1"), std::string::npos) << got;
     client_ = std::make_unique<adcs::ground::Client>("udp:" + std::to_string(port_), adcs::csp::Version::V2, 10);
   }

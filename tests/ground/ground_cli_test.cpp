@@ -60,23 +60,12 @@ class GroundCli : public ::testing::TestWithParam<int> {
     ASSERT_EQ(run("keygen " + key_ + " --id 1").rc, 0);
     ASSERT_EQ(run("keygen " + root_ + " --id 255").rc, 0);
     bus_ = "--bus udp:" + std::to_string(port_) + " --csp-version " + std::to_string(GetParam());
-    int fds[2];
-    ASSERT_EQ(::pipe(fds), 0);
-    pid_ = ::fork();
-    ASSERT_GE(pid_, 0);
-    if (pid_ == 0) {
-      ::dup2(fds[1], 1);
-      ::close(fds[0]);
-      const std::string bus = "udp:" + std::to_string(port_);
-      const std::string ver = std::to_string(GetParam());
-      ::execl(ADCS_NODE_BIN, ADCS_NODE_BIN, "--board", "adcs2", "--bus", bus.c_str(), "--csp-version",
-              ver.c_str(), "--provision-key", key_.c_str(), "--root-key", root_.c_str(), "--rate-mdps", "100",
-              static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    ::close(fds[1]);
     // Wait for the ready line (bounded: the node prints it once it listens on the bus).
-    const std::string got = adcs::test::ground::read_first_line(fds[0]);
+    const std::string got = adcs::test::ground::spawn(
+        {ADCS_NODE_BIN, "--board", "adcs2", "--bus", "udp:" + std::to_string(port_), "--csp-version",
+         std::to_string(GetParam()), "--provision-key", key_, "--root-key", root_, "--rate-mdps", "100"},
+        pid_);
+    ASSERT_GT(pid_, 0);
     ASSERT_NE(got.find("adcs_node: ready board=adcs2 address=5"), std::string::npos) << got;
   }
 

@@ -37,21 +37,12 @@ class SimBusE2e : public ::testing::Test {
     std::remove(key_.c_str());
     std::remove((key_ + ".seq").c_str());
     ASSERT_EQ(run("keygen " + key_ + " --id 1").rc, 0);
-    int fds[2];
-    ASSERT_EQ(::pipe(fds), 0);
-    pid_ = ::fork();
-    ASSERT_GE(pid_, 0);
-    if (pid_ == 0) {
-      ::dup2(fds[1], 1);
-      ::close(fds[0]);
-      const std::string bus = "udp:" + std::to_string(port_);
-      const std::string scen = std::string(ADCS_SOURCE_DIR) + "/host_sim/scenarios/pointing_nadir.toml";
-      ::execl(ADCS_SIM_BIN, ADCS_SIM_BIN, scen.c_str(), "--bus", bus.c_str(), "--key", key_.c_str(), "--realtime",
-              "50", "--out", out_.c_str(), "--no-log", "--no-plots", "--quiet", static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    ::close(fds[1]);
-    const std::string got = adcs::test::ground::read_first_line(fds[0]);
+    const std::string got = adcs::test::ground::spawn(
+        {ADCS_SIM_BIN, std::string(ADCS_SOURCE_DIR) + "/host_sim/scenarios/pointing_nadir.toml", "--bus",
+         "udp:" + std::to_string(port_), "--key", key_, "--realtime", "50", "--out", out_, "--no-log", "--no-plots",
+         "--quiet"},
+        pid_);
+    ASSERT_GT(pid_, 0);
     ASSERT_NE(got.find("adcs_sim: ready bus adcs2@5"), std::string::npos) << got;
   }
 

@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -43,6 +44,32 @@ inline std::string read_first_line(int fd) {
   }
   ::close(fd);
   return got;
+}
+
+/// Starts argv[0] with the arguments argv, its stdout into a pipe; returns the first line it
+/// prints (read_first_line) and sets pid to the child (-1 when fork failed).
+inline std::string spawn(const std::vector<std::string>& argv, pid_t& pid) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    pid = -1;
+    return "";
+  }
+  pid = ::fork();
+  if (pid == 0) {
+    ::dup2(fds[1], 1);
+    ::close(fds[0]);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  if (pid < 0) {
+    ::close(fds[0]);
+    return "";
+  }
+  return read_first_line(fds[0]);
 }
 
 /// Exit code and stdout of one tool run (stderr dropped); json() parses the first line.
