@@ -101,11 +101,70 @@ CoilFault CoilMonitor::trial(const CoilTrial& t) {
   return fault_;
 }
 
+SensorFault GyroMonitor::check(Axis& a, const GyroReading& r, int i) {
+  if (((r.read_ok >> i) & 1U) == 0) {
+    a.have_prev = 0;
+    a.stuck_n = 0;
+    if (++a.bus_run >= cfg_.bus_consecutive) return SensorFault::Bus;
+    return SensorFault::None;
+  }
+  a.bus_run = 0;
+  if (((r.saturated >> i) & 1U) != 0) {  // not latched (see GyroHealthConfig); skip the checks
+    ++saturated_;
+    a.have_prev = 0;
+    a.stuck_n = 0;
+    return SensorFault::None;
+  }
+  const std::int32_t c = r.counts[i];
+  if (a.stuck_n > 0 && iabs(c - a.stuck_ref) <= cfg_.stuck_tol_counts) {
+    if (cfg_.stuck_samples > 0 && ++a.stuck_n >= cfg_.stuck_samples) return SensorFault::Stuck;
+  } else {
+    a.stuck_ref = c;
+    a.stuck_n = 1;
+  }
+  const std::int32_t w = r.w_mdps[i];
+  if (cfg_.noise_window > 0 && a.have_prev >= 2) {
+    const std::int64_t d2 = std::int64_t{w} - 2 * std::int64_t{a.prev[1]} + a.prev[0];
+    if (d2 * d2 > cfg_.noise_d2_limit) ++a.d2_over;
+    if (++a.d2_n >= cfg_.noise_window) {
+      const bool noisy = 4U * a.d2_over > a.d2_n;
+      a.d2_over = 0;
+      a.d2_n = 0;
+      if (noisy) return SensorFault::Noisy;
+    }
+  }
+  a.prev[0] = a.prev[1];
+  a.prev[1] = w;
+  if (a.have_prev < 2) ++a.have_prev;
+  return SensorFault::None;
+}
+
+std::uint8_t GyroMonitor::update(const GyroReading& r) {
+  if (cfg_.bus_consecutive == 0) return 0;  // FDI off
+  std::uint8_t latched = 0;
+  for (int i = 0; i < 3; ++i) {
+    Axis& a = axis_[i];
+    if (a.fault != SensorFault::None) continue;
+    a.fault = check(a, r, i);
+    if (a.fault != SensorFault::None) latched = static_cast<std::uint8_t>(latched | (1U << i));
+  }
+  return latched;
+}
+
+std::uint8_t GyroMonitor::failed_mask() const {
+  std::uint8_t m = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (axis_[i].fault != SensorFault::None) m = static_cast<std::uint8_t>(m | (1U << i));
+  }
+  return m;
+}
+
 Supervisor::Supervisor(const SupervisorConfig& c) : cfg_(c), gyro_(c.gyro) { reset(c); }
 
 void Supervisor::reset(const SupervisorConfig& c) {
   cfg_ = c;
-  gyro_ = SensorMonitor(c.gyro);
+  gyro_ = GyroMonitor(c.gyro);
+  for (SensorFault& f : gyro_latched_) f = SensorFault::None;
   for (SensorMonitor& m : mag_) m = SensorMonitor(c.mag);
   for (CoilMonitor& m : coil_) m = CoilMonitor(c.coil);
   for (bool& b : inhibited_) b = false;
@@ -165,10 +224,29 @@ void Supervisor::mag_sample(int unit, bool read_ok, const std::int32_t b_nT[3]) 
   }
 }
 
-void Supervisor::gyro_sample(bool read_ok, const std::int32_t w_mdps[3]) {
-  const SensorFault before = gyro_.fault();
-  const SensorFault f = gyro_.update(read_ok, w_mdps);
-  if (f != before) push(FdiEventKind::GyroFault, 0, static_cast<int>(f));
+void Supervisor::gyro_sample(const GyroReading& r) {
+  const std::uint8_t before = gyro_failed();
+  const std::uint8_t latched = gyro_.update(r);
+  for (int i = 0; i < 3; ++i) {
+    if (((latched >> i) & 1U) != 0 && ((before >> i) & 1U) == 0) push(FdiEventKind::GyroFault, i, static_cast<int>(gyro_.fault(i)));
+  }
+}
+
+void Supervisor::latch_gyro(std::uint8_t axes, SensorFault f) {
+  if (f == SensorFault::None) return;
+  for (int i = 0; i < 3; ++i) {
+    if (((axes >> i) & 1U) == 0 || gyro_fault(i) != SensorFault::None) continue;
+    gyro_latched_[i] = f;
+    push(FdiEventKind::GyroFault, i, static_cast<int>(f));
+  }
+}
+
+std::uint8_t Supervisor::gyro_failed() const {
+  std::uint8_t m = gyro_.failed_mask();
+  for (int i = 0; i < 3; ++i) {
+    if (gyro_latched_[i] != SensorFault::None) m = static_cast<std::uint8_t>(m | (1U << i));
+  }
+  return m;
 }
 
 void Supervisor::coil_trial(int driver, const CoilTrial& t) {
@@ -226,7 +304,7 @@ std::uint8_t Supervisor::faults() const {
     if ((mask_ & ((1U << axis) | (1U << (axis + 3)) | (1U << (axis + 6)))) != 0) ++axes;
   }
   if (axes < 3) f = static_cast<std::uint8_t>(f | kFaultNoActuators);
-  if (cfg_.board == Board::Adcs2 && gyro_.fault() != SensorFault::None) {
+  if (cfg_.board == Board::Adcs2 && gyro_failed() != 0) {
     f = static_cast<std::uint8_t>(f | kFaultNoPointingSensors);
   }
   return f;

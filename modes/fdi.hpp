@@ -120,6 +120,68 @@ class CoilMonitor {
   std::uint8_t fails_ = 0;
 };
 
+/// ADCS2 analog gyro FDI, per axis (seed 001 §6.7; sensor IDG-1215/ISZ-1215, Table 3.5).
+/// Samples: the raw ADC counts (stuck) and the rate in mdeg/s (noise), once per 10 Hz period.
+///  * bus/dead: bus_consecutive consecutive samples with the axis unreadable (ADC read
+///    error, or the output within the driver's rail margin: unpowered or shorted);
+///  * stuck:    stuck_samples consecutive samples within ±stuck_tol_counts of the first: a
+///    frozen analog output read through the ADC's own noise (1 count σ) or a frozen converter
+///    (identical counts); a healthy axis (0.2 °/s white noise = 60 counts σ) leaves the band at
+///    once, also at a constant rate;
+///  * noisy:    more than a quarter of the samples of a noise_window have a squared second
+///    difference above noise_d2_limit (E[d2²] = 6σ²; the limit is 9·6·σ_datasheet²: a
+///    healthy axis exceeds it with p = 0.27 %, a 10× noisier one with p = 0.76);
+///  * saturated: the driver's |ω| ≥ range flag. Not latched: a true rate above the 67 °/s full
+///    scale (a fast tumble after deployment) looks the same; the axis is left out of the
+///    sample (and of the stuck/noise checks) while it lasts and counted (saturated_samples).
+/// bus/stuck/noisy latch per axis until the supervisor is reset (DIAGNOSTICS re-run).
+struct GyroHealthConfig {
+  std::uint16_t bus_consecutive = 0;  //!< [samples] 0: gyro FDI off (ADCS1, default)
+  std::uint16_t stuck_samples = 0;    //!< [samples]
+  std::int32_t stuck_tol_counts = 0;  //!< [counts]
+  std::uint16_t noise_window = 0;     //!< [samples]
+  std::int64_t noise_d2_limit = 0;    //!< [(mdeg/s)²]
+};
+
+/// The ADCS2 defaults (ModeCore): 1 s dead, 2 s stuck within ±4 counts, 3.2 s noise window with
+/// σ_datasheet = 200 mdeg/s (seed 001 §4.6.3: 0.2 °/s) -> limit 54·200² (mdeg/s)².
+inline constexpr GyroHealthConfig kAdcs2GyroHealth{10, 20, 4, 32, 54LL * 200 * 200};
+
+/// One 10 Hz gyro sample as the FDI sees it (drivers/gyro/analog_gyro.hpp GyroSample).
+struct GyroReading {
+  std::uint8_t read_ok = 0;     //!< bit a: axis a read (ADC ok, not at a rail)
+  std::uint8_t saturated = 0;   //!< bit a: |ω| at or beyond the full scale
+  std::uint16_t counts[3] = {0, 0, 0};     //!< [counts] raw ADC
+  std::int32_t w_mdps[3] = {0, 0, 0};      //!< [mdeg/s] body rate (valid where read and not saturated)
+};
+
+/// Per-axis gyro health (GyroHealthConfig). The first fault of an axis latches.
+class GyroMonitor {
+ public:
+  explicit GyroMonitor(const GyroHealthConfig& c = {}) : cfg_(c) {}
+  /// One sample; returns the axes whose fault latched in this call (bit a).
+  std::uint8_t update(const GyroReading& r);
+  SensorFault fault(int axis) const { return axis_[axis].fault; }
+  std::uint8_t failed_mask() const;
+  std::uint32_t saturated_samples() const { return saturated_; }
+
+ private:
+  struct Axis {
+    SensorFault fault = SensorFault::None;
+    std::uint16_t bus_run = 0;
+    std::int32_t stuck_ref = 0;
+    std::uint16_t stuck_n = 0;
+    std::int32_t prev[2] = {0, 0};
+    std::uint8_t have_prev = 0;
+    std::uint16_t d2_over = 0;
+    std::uint16_t d2_n = 0;
+  };
+  SensorFault check(Axis& a, const GyroReading& r, int i);
+  GyroHealthConfig cfg_;
+  Axis axis_[3]{};
+  std::uint32_t saturated_ = 0;
+};
+
 inline constexpr int kDrivers = 9;
 inline constexpr int kMagUnits = 2;
 
@@ -138,7 +200,7 @@ struct SupervisorConfig {
   /// the first healthy one in preference order (the automatic switch to the working set).
   std::uint16_t drivers_enabled = 0;
   SensorHealthConfig mag{};
-  SensorHealthConfig gyro{0, 0, 0, 0, 0, 0, 0, 0, 0};  //!< set by the firmware (ADCS2)
+  GyroHealthConfig gyro{};  //!< set by the firmware (ADCS2: kAdcs2GyroHealth); default off
   CoilConfig coil{};
 };
 
@@ -150,7 +212,11 @@ class Supervisor {
   void reset(const SupervisorConfig& c);
 
   void mag_sample(int unit, bool read_ok, const std::int32_t b_nT[3]);
-  void gyro_sample(bool read_ok, const std::int32_t w_mdps[3]);
+  /// ADCS2 gyro, once per 10 Hz period (GyroMonitor); a latched axis: event GyroFault
+  /// (unit = axis, detail = SensorFault) and kFaultNoPointingSensors.
+  void gyro_sample(const GyroReading& r);
+  /// DIAGNOSTICS gyro check failed on the axes in mask: latch them as f (event, fault bit).
+  void latch_gyro(std::uint8_t axes, SensorFault f);
   void coil_trial(int driver, const CoilTrial& t);
   /// DIAGNOSTICS actuator check failed for driver 0..8: latch f now (event, working set).
   void latch_coil(int driver, CoilFault f);
@@ -172,6 +238,10 @@ class Supervisor {
   std::uint16_t driver_mask() const { return mask_; }
   std::uint8_t faults() const;  //!< FaultBits for ModeMachine::step
   SensorFault mag_fault(int unit) const { return mag_[unit].fault(); }
+  SensorFault gyro_fault(int axis) const { return gyro_latched_[axis] != SensorFault::None ? gyro_latched_[axis] : gyro_.fault(axis); }
+  /// Gyro axes with a latched fault (bit a); the estimator stops using the gyro when non-zero.
+  std::uint8_t gyro_failed() const;
+  std::uint32_t gyro_saturated_samples() const { return gyro_.saturated_samples(); }
   CoilFault coil_fault(int driver) const { return coil_[driver].fault(); }
   EventQueue<FdiEvent, 16>& events() { return events_; }
 
@@ -180,7 +250,8 @@ class Supervisor {
   void push(FdiEventKind k, int unit, int detail);
   SupervisorConfig cfg_;
   SensorMonitor mag_[kMagUnits];
-  SensorMonitor gyro_;
+  GyroMonitor gyro_;
+  SensorFault gyro_latched_[3]{};  //!< latched by the DIAGNOSTICS check (latch_gyro)
   CoilMonitor coil_[kDrivers];
   bool inhibited_[kDrivers]{};
   bool forced_[kDrivers]{};

@@ -193,12 +193,140 @@ TEST(Fdi, GyroFaultOnlyMattersOnAdcs2) {
   for (Board b : {Board::Adcs1, Board::Adcs2}) {
     SupervisorConfig c;
     c.board = b;
-    c.gyro.bus_consecutive = 10;
+    c.gyro = kAdcs2GyroHealth;
     Supervisor sup(c);
-    const std::int32_t w[3] = {0, 0, 0};
-    for (int k = 0; k < 10; ++k) sup.gyro_sample(false, w);
+    GyroReading r{};  // read_ok = 0: every axis unreadable
+    for (int k = 0; k < 10; ++k) sup.gyro_sample(r);
+    EXPECT_EQ(sup.gyro_failed(), 0x7);
     EXPECT_EQ(sup.faults() & kFaultNoPointingSensors, b == Board::Adcs2 ? kFaultNoPointingSensors : 0);
   }
+}
+
+/// ADCS2 gyro as the ADC sees it (sim_board.hpp kAdcGyro: 1.35 V + 15 mV/(°/s), 16 bit 3.3 V):
+/// rate rate_dps per axis, white noise sigma_dps (seed 001 §4.6.3: 0.2 °/s), ADC noise 1 count.
+struct GyroGen {
+  double rate_dps = 5.0;
+  double sigma_dps[3] = {0.2, 0.2, 0.2};
+  std::mt19937_64 rng{7};
+  std::normal_distribution<double> n{0.0, 1.0};
+  bool frozen[3] = {false, false, false};
+  double frozen_v[3] = {0, 0, 0};
+  GyroReading sample() {
+    GyroReading r{};
+    r.read_ok = 0x7;
+    for (int a = 0; a < 3; ++a) {
+      const double w = rate_dps + sigma_dps[a] * n(rng);
+      double v = 1.35 + 0.015 * w;
+      if (frozen[a]) v = frozen_v[a];
+      else frozen_v[a] = v;
+      const double counts = v / 3.3 * 65535.0 + n(rng);
+      r.counts[a] = static_cast<std::uint16_t>(std::lround(counts));
+      r.w_mdps[a] = static_cast<std::int32_t>(std::lround(((r.counts[a] * 3.3 / 65535.0) - 1.35) / 0.015 * 1000.0));
+    }
+    return r;
+  }
+};
+
+Supervisor adcs2_supervisor() {
+  SupervisorConfig c;
+  c.gyro = kAdcs2GyroHealth;
+  return Supervisor(c);
+}
+
+// No false alarm: 10 000 healthy samples (1000 s) at 5 and 60 °/s with the seed's noise.
+TEST(Fdi, HealthyGyroRaisesNoFault) {
+  for (double rate : {5.0, 60.0, -0.1}) {
+    Supervisor sup = adcs2_supervisor();
+    GyroGen g;
+    g.rate_dps = rate;
+    for (int k = 0; k < 10000; ++k) sup.gyro_sample(g.sample());
+    EXPECT_EQ(sup.gyro_failed(), 0) << rate;
+    EXPECT_EQ(sup.faults(), 0) << rate;
+  }
+}
+
+// Frozen analog output on y (ADC noise still there): Stuck after 20 samples (2 s), only y.
+TEST(Fdi, StuckGyroAxisLatchesWithin2s) {
+  Supervisor sup = adcs2_supervisor();
+  GyroGen g;
+  for (int k = 0; k < 100; ++k) sup.gyro_sample(g.sample());
+  g.frozen[1] = true;
+  int k = 0;
+  while (sup.gyro_failed() == 0 && k < 1000) {
+    sup.gyro_sample(g.sample());
+    ++k;
+  }
+  EXPECT_EQ(sup.gyro_failed(), 0x2);
+  EXPECT_EQ(sup.gyro_fault(1), SensorFault::Stuck);
+  EXPECT_LE(k, 21);  // 20 samples in the ±4-count band (the first one is the reference)
+  EXPECT_EQ(sup.faults() & kFaultNoPointingSensors, kFaultNoPointingSensors);
+  FdiEvent e{};
+  bool seen = false;
+  while (sup.events().pop(e)) seen = seen || (e.kind == FdiEventKind::GyroFault && e.unit == 1 && e.detail == static_cast<std::uint8_t>(SensorFault::Stuck));
+  EXPECT_TRUE(seen);
+}
+
+// Dead z axis (reads fail): Bus after 10 samples (1 s).
+TEST(Fdi, DeadGyroAxisLatchesAfter10Samples) {
+  Supervisor sup = adcs2_supervisor();
+  GyroGen g;
+  for (int k = 0; k < 50; ++k) sup.gyro_sample(g.sample());
+  for (int k = 0; k < 9; ++k) {
+    GyroReading r = g.sample();
+    r.read_ok = 0x3;
+    sup.gyro_sample(r);
+  }
+  EXPECT_EQ(sup.gyro_failed(), 0);
+  GyroReading r = g.sample();
+  r.read_ok = 0x3;
+  sup.gyro_sample(r);
+  EXPECT_EQ(sup.gyro_failed(), 0x4);
+  EXPECT_EQ(sup.gyro_fault(2), SensorFault::Bus);
+}
+
+// 2 °/s noise on x (10× the datasheet): Noisy within two 32-sample windows (6.4 s).
+TEST(Fdi, NoisyGyroAxisLatchesWithinTwoWindows) {
+  Supervisor sup = adcs2_supervisor();
+  GyroGen g;
+  for (int k = 0; k < 45; ++k) sup.gyro_sample(g.sample());
+  g.sigma_dps[0] = 2.0;
+  int k = 0;
+  while (sup.gyro_failed() == 0 && k < 1000) {
+    sup.gyro_sample(g.sample());
+    ++k;
+  }
+  EXPECT_EQ(sup.gyro_failed(), 0x1);
+  EXPECT_EQ(sup.gyro_fault(0), SensorFault::Noisy);
+  EXPECT_LE(k, 64);
+}
+
+// Saturation (a rate above the 67 °/s full scale) is not latched, and the clamped output
+// (constant counts) does not count as stuck.
+TEST(Fdi, SaturatedGyroIsNotLatched) {
+  Supervisor sup = adcs2_supervisor();
+  GyroGen g;
+  for (int k = 0; k < 600; ++k) {
+    GyroReading r = g.sample();
+    r.saturated = 0x7;
+    for (int a = 0; a < 3; ++a) r.counts[a] = 47680;
+    sup.gyro_sample(r);
+  }
+  EXPECT_EQ(sup.gyro_failed(), 0);
+  EXPECT_EQ(sup.gyro_saturated_samples(), 1800u);
+  for (int k = 0; k < 100; ++k) sup.gyro_sample(g.sample());
+  EXPECT_EQ(sup.gyro_failed(), 0);
+}
+
+// The DIAGNOSTICS check latches through latch_gyro; reset() (a DIAGNOSTICS re-run) clears it.
+TEST(Fdi, LatchGyroFromDiagnosticsAndReset) {
+  SupervisorConfig c;
+  c.gyro = kAdcs2GyroHealth;
+  Supervisor sup(c);
+  sup.latch_gyro(0x4, SensorFault::Noisy);
+  EXPECT_EQ(sup.gyro_failed(), 0x4);
+  EXPECT_EQ(sup.gyro_fault(2), SensorFault::Noisy);
+  sup.reset(c);
+  EXPECT_EQ(sup.gyro_failed(), 0);
 }
 
 }  // namespace
