@@ -6,12 +6,21 @@ namespace adcs::control::pointing {
 
 PointingConfig PointingConfig::designed() {
   PointingConfig c;
-  c.kp = 1.5e-9F;
-  c.kd = 5.0e-6F;
-  c.inertia_B = Vec3f(0.0017F, 0.0022F, 0.0022F);
+  // Gains of docs/POINTING.md "Gains": inside the averaging bound measured on the true state
+  // (k_p ≥ 5e-9 diverges from 5° there) and best of the sweep with the estimator in the loop;
+  // ω_n = √(k_p/J) ≈ 0.9 n, ζ = k_d / (2√(k_p J)) ≈ 3.
+  c.kp = 2.0e-9F;
+  c.kd = 1.3e-5F;
+  c.ki_B = Vec3f(0.0F, 2.0e-12F, 0.0F);  // pitch only: the drag/solar-pressure mean (≈ 0.7 nN m)
+  c.integral_max_Nm = 5.0e-9F;
+  c.integral_window_rad = 0.35F;          // 20°: no wind-up during acquisition
+  c.inertia_B = Vec3f(0.0022F, 0.0022F, 0.0017F);  // Table B.2 in B (principal x_C ≈ z_B, q_CB ≈ 90° about y)
   c.m_pm_B = Vec3f(0.0F, 0.0F, -0.003F);
   c.m_max_B = Vec3f(0.0222F, 0.0222F, 0.0222F);
   c.duty = 0.88F;
+  // With z_B the minor axis along nadir the gravity gradient restores pitch and roll
+  // (J_x, J_y > J_z): kept, not cancelled.
+  c.compensate_gg = false;
   c.b_min_uT = 1.0F;
   return c;
 }
@@ -19,7 +28,8 @@ PointingConfig PointingConfig::designed() {
 Status validate(const PointingConfig& c) {
   const bool ok = c.kp >= 0.0F && c.kd >= 0.0F && c.duty > 0.0F && c.duty <= 1.0F &&
                   c.b_min_uT > 0.0F && (c.inertia_B.array() > 0.0F).all() &&
-                  (c.m_max_B.array() >= 0.0F).all() && c.m_pm_B.allFinite();
+                  (c.m_max_B.array() >= 0.0F).all() && c.m_pm_B.allFinite() && (c.ki_B.array() >= 0.0F).all() &&
+                  c.integral_max_Nm >= 0.0F && c.integral_window_rad >= 0.0F;
   return ok ? Status::Ok : Status::InvalidArgument;
 }
 
@@ -47,10 +57,23 @@ std::uint8_t scale_to_limits(Vec3f& m, const Vec3f& lim) {
   return sat;
 }
 
+/// τ_i += −k_i δθ Δt while |error| < window (Δt = time since the last step, 0 at the first
+/// and when above 10 s), each axis clamped to ±integral_max_Nm.
+void advance_integral(const PointingConfig& cfg, const Vec3f& dth, float error_rad, TimeUs t_us,
+                      PointingIntegral& st) {
+  const float dt = st.started && t_us > st.last_t_us ? float(double(t_us - st.last_t_us) * 1e-6) : 0.0F;
+  st.last_t_us = t_us;
+  st.started = true;
+  if (!(dt > 0.0F && dt <= 10.0F) || !(error_rad < cfg.integral_window_rad)) return;
+  st.tau_i_B -= dt * cfg.ki_B.cwiseProduct(dth);
+  const float lim = cfg.integral_max_Nm;
+  st.tau_i_B = st.tau_i_B.cwiseMax(Vec3f::Constant(-lim)).cwiseMin(Vec3f::Constant(lim));
+}
+
 }  // namespace
 
 PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,
-                             const StampedReference& ref) {
+                             const StampedReference& ref, PointingIntegral* integ) {
   PointingOutput out;
   out.m_B.t_us = in.t_us;
   out.m_B.value = Vec3f::Zero();
@@ -70,6 +93,10 @@ PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,
   const Vec3f ff = w.cross(J.cwiseProduct(w)) +
                    J.cwiseProduct(c_BR * ref.value.omega_dot_RN_R - w_BR.cross(w_R_B));
   out.tau_des_B = -cfg.kp * dth - cfg.kd * w_BR + ff;
+  if (integ != nullptr && (cfg.ki_B.array() > 0.0F).any()) {
+    advance_integral(cfg, dth, out.error_rad, in.t_us, *integ);
+    out.tau_des_B += integ->tau_i_B;
+  }
   if (cfg.compensate_gg && in.r_valid) {
     const float rn = in.r_N_km.norm();
     if (rn > 1000.0F && std::isfinite(rn)) {

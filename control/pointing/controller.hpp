@@ -29,6 +29,12 @@ struct PointingConfig {
   float duty = 1.0F;                         //!< [-] coil on-time fraction of the period
   float b_min_uT = 1.0F;                     //!< [uT] below: no command (field unknown)
   bool compensate_gg = true;                 //!< subtract the gravity-gradient torque
+  //! [N m/(rad s)] integral gain per body axis on δθ (PointingIntegral; 0: PD). Removes the
+  //! part of the disturbance that is constant in B (drag and solar pressure about the pitch
+  //! axis in nadir pointing).
+  Vec3f ki_B = Vec3f::Zero();
+  float integral_max_Nm = 0.0F;              //!< [N m] per-axis clamp of the integral torque
+  float integral_window_rad = 0.0F;          //!< [rad] integrate only while the error is below
 
   /// Designed preset: Table B.2 inertia, magnet 0.003 A m² along −z (Table 3.6),
   /// m_max = 0.0222 A m² (control/bdot presets, Table 3.8), duty 0.88, gains of
@@ -53,11 +59,23 @@ struct PointingOutput {
   std::uint8_t saturated_axes = 0;       //!< bit i: axis i at its limit after scaling
 };
 
+/// Integral state of pointing_step (one per reference; reset() on entry or a reference change).
+struct PointingIntegral {
+  Vec3f tau_i_B = Vec3f::Zero();         //!< [N m] −k_i ∫ δθ dt, clamped per axis
+  TimeUs last_t_us = 0;
+  bool started = false;
+  void reset() {
+    tau_i_B.setZero();
+    started = false;
+  }
+};
+
 /// Validates a configuration (gains ≥ 0, inertia > 0, 0 < duty ≤ 1, m_max ≥ 0).
 [[nodiscard]] Status validate(const PointingConfig& cfg);
 
 /// One control step. Invalid input or reference, or |b| < b_min: zero dipole, valid=false.
+/// integ (optional): the integral state, advanced by the time since its last step (≤ 10 s).
 [[nodiscard]] PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,
-                                           const StampedReference& ref);
+                                           const StampedReference& ref, PointingIntegral* integ = nullptr);
 
 }  // namespace adcs::control::pointing

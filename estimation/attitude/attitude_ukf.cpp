@@ -139,7 +139,7 @@ template <class T, bool kBias>
 void AttitudeUkf<T, kBias>::fault(std::uint16_t bit) { out_.value.faults |= bit; }
 
 template <class T, bool kBias>
-Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, const Vec3<T>& field_N_T,
+Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, const Vec3<T>& dipole_C, const Vec3<T>& field_N_T,
                                       const Vec3<T>* gyro_C, T dt) {
   // Step 1.1: error sigma points from the lower Cholesky factor of (L+λ)P = γ² P.
   const bool q_first = cfg_.process_noise_before_sigma;
@@ -153,7 +153,7 @@ Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, const Vec3<T>& fi
     st = Status::Numerical;
   }
   const MatL Sq = gamma_ * Lo;
-  const Vec3<T> magnet_C = to_crf(cfg_, cfg_.magnet_B);
+  const Vec3<T> magnet_C = to_crf(cfg_, cfg_.magnet_B) + dipole_C;  // magnet + coils
   const bool magnet = magnet_C.squaredNorm() > T(0) && field_N_T.squaredNorm() > T(0);
   // Steps 1.2–1.4: full sigma points, propagated.
   for (int j = 0; j < S; ++j) {
@@ -171,7 +171,7 @@ Status AttitudeUkf<T, kBias>::predict(const Vec3<T>& torque_C, const Vec3<T>& fi
       x.omega = *gyro_C - bg;
       x.q = math::propagate(x.q, x.omega, dt);
     } else {
-      // Permanent-magnet torque m × B_C at the sigma point's attitude (held over dt).
+      // Magnet + coil torque m × B_C at the sigma point's attitude (held over dt).
       const Vec3<T> tq = magnet ? Vec3<T>(torque_C + magnet_C.cross(math::rotate(x.q, field_N_T))) : torque_C;
       x = rk4_propagate(model_, x, tq, dt, cfg_.rk4_substeps);
     }
@@ -326,13 +326,19 @@ Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
   } else {
     fault(kUkfFaultInputNonFinite);
   }
+  Vec3<T> dipole = Vec3<T>::Zero();
+  if (finite(in.dipole_B)) {
+    dipole = to_crf(cfg_, in.dipole_B);
+  } else {
+    fault(kUkfFaultInputNonFinite);
+  }
   const Quat<T> q_prev = q_;
   const Vec3<T> w_prev = w_, bm_prev = bm_, bg_prev = bg_;
   const bool field_ok = usable_dir(in.mag_N_nT);
   const Vec3<T> field_N_T = field_ok ? Vec3<T>(in.mag_N_nT * T(1e-9)) : Vec3<T>(Vec3<T>::Zero());
   const bool gyro_prop = cfg_.gyro_propagation && in.gyro_fresh && finite(in.omega_meas_B);
   const Vec3<T> gyro_C = gyro_prop ? to_crf(cfg_, in.omega_meas_B) : Vec3<T>(Vec3<T>::Zero());
-  (void)predict(torque, field_N_T, gyro_prop ? &gyro_C : nullptr, dt);
+  (void)predict(torque, dipole, field_N_T, gyro_prop ? &gyro_C : nullptr, dt);
   update(in, !gyro_prop);
   const bool ok_state = std::isfinite(q_.norm()) && finite(w_) && finite(bm_) && finite(bg_) &&
                         P_.allFinite() && std::isfinite(w_.norm());

@@ -100,7 +100,12 @@ struct UkfInput {
   bool mag_fresh = false;
   math::Vec3<T> omega_meas_B = math::Vec3<T>::Zero();  //!< [rad/s] gyro (bias included)
   bool gyro_fresh = false;
-  math::Vec3<T> torque_B = math::Vec3<T>::Zero();   //!< [N m] control + permanent-magnet torque
+  math::Vec3<T> torque_B = math::Vec3<T>::Zero();   //!< [N m] other known torque (held over the step)
+  //! [A m^2] coil dipole realised over the step (on-time average of the magnetorquer command):
+  //! added to UkfConfig::magnet_B in the per-sigma-point torque m × A(q_i) B_N, so the
+  //! dynamics model sees the actuation (without it a pointing loop that cancels the magnet
+  //! leaves the filter predicting the magnet's 1e-7 N m, which the gyro bias absorbs).
+  math::Vec3<T> dipole_B = math::Vec3<T>::Zero();
 };
 
 /// Bias estimate kept across filter off/on cycles (§6.3.3), SBRF components.
@@ -165,7 +170,7 @@ class AttitudeUkf {
     math::Quat<T> q;
     math::Vec3<T> w;
   };
-  Status predict(const math::Vec3<T>& torque_C, const math::Vec3<T>& field_N_T,
+  Status predict(const math::Vec3<T>& torque_C, const math::Vec3<T>& dipole_C, const math::Vec3<T>& field_N_T,
                  const math::Vec3<T>* gyro_C, T dt);
   void update(const UkfInput<T>& in, bool gyro_is_measurement);
   void publish(TimeUs t_us);

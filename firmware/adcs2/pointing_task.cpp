@@ -78,6 +78,7 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   tm_.saturated_axes = 0;
   if (!active) {
     tm_.state = PointState::Inactive;
+    integ_.reset();
     return;
   }
   const Stamped<AttitudeEstimate>& e = est.output();
@@ -98,6 +99,8 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   nav.sun_valid = true;  // the ephemeris is valid whenever the models are; eclipse does not matter here
   nav.t_us = now_us;
   nav.valid = true;
+  if (params.point_ref != integ_ref_) integ_.reset();  // the integral belongs to one reference
+  integ_ref_ = params.point_ref;
   ref_ = select(params.point_ref, params, nav);
   if (!ref_.valid) {
     tm_.state = PointState::NoReference;
@@ -119,7 +122,7 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   in.r_valid = true;
   in.t_us = now_us;
   in.valid = true;
-  out_ = cp::pointing_step(cfg_, in, ref_);
+  out_ = cp::pointing_step(cfg_, in, ref_, &integ_);
   tm_.error_rad = out_.error_rad;
   tm_.saturated_axes = out_.saturated_axes;
   tm_.state = out_.m_B.valid ? PointState::Active : PointState::NoField;

@@ -68,6 +68,8 @@ class PointingTask {
   control::pointing::StampedReference select(std::uint8_t id, const modes::ConfigParams& p,
                                              const control::pointing::NavInput& nav);
   void update_sites(const modes::ConfigParams& p);
+  control::pointing::PointingIntegral integ_{};
+  std::uint8_t integ_ref_ = 0;
 
   control::pointing::PointingConfig cfg_{};
   control::pointing::GroundStationReference site_[2]{};

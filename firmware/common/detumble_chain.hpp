@@ -33,6 +33,10 @@ struct DetumbleTelemetry {
   drivers::MagVote vote = drivers::MagVote::kNone;
   std::int32_t m_B_uAm2[3] = {0, 0, 0};  //!< [uA m²] commanded coil dipole (after B-dot)
   bool m_valid = false;                  //!< false: held or zero (safe)
+  //! [uA m²] coil dipole realised this period, on-time average: the command (within ±m_max)
+  //! times the on-time fraction on the axes driven; 0 where nothing was driven (the
+  //! estimator's actuation input, issue H).
+  std::int32_t m_avg_B_uAm2[3] = {0, 0, 0};
   control::bdot::SampleVerdict verdict = control::bdot::SampleVerdict::kNotConfigured;
   bool detumbled = false;                //!< detumble-done flag (hysteresis)
   bool detumbled_valid = false;
@@ -126,6 +130,7 @@ class DetumbleChain {
       idle_ = true;
     }
     for (std::int32_t& m : tm_.m_B_uAm2) m = 0;
+    for (std::int32_t& m : tm_.m_avg_B_uAm2) m = 0;
     tm_.m_valid = false;
     tm_.actuators_allowed = false;
   }
@@ -180,6 +185,7 @@ class DetumbleChain {
     }
     hb_.apply(d, now_us, allowed);
     record(v, allowed);
+    record_average(allowed ? d.driver_enable_mask : 0, cmd.on_per_10k);
   }
 
   /// 1 Hz: detumble-done bookkeeping.
@@ -332,6 +338,19 @@ class DetumbleChain {
     tm_.detumbled_valid = out_.detumbled.valid;
     tm_.actuators_allowed = allowed;
     ++tm_.steps;
+  }
+
+  /// m_avg_B_uAm2: axis i is driven when a driver of it (air A bit i, air B bit i+3, iron
+  /// bit i+6) is enabled; its command is clipped to the B-dot per-axis limit.
+  void record_average(std::uint16_t enable_mask, std::uint16_t on_per_10k) {
+    const auto& mmax = bdot_.config().m_max_B;
+    for (int i = 0; i < 3; ++i) {
+      const unsigned axis_bits = (1U << i) | (1U << (i + 3)) | (1U << (i + 6));
+      const std::int64_t lim = to_uAm2(mmax[i]);
+      std::int64_t m = tm_.m_B_uAm2[i];
+      m = m > lim ? lim : (m < -lim ? -lim : m);
+      tm_.m_avg_B_uAm2[i] = (enable_mask & axis_bits) != 0 ? static_cast<std::int32_t>(m * on_per_10k / 10000) : 0;
+    }
   }
 
   drivers::Hmc6343 mag_[kMagUnits];

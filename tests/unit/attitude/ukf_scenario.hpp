@@ -39,6 +39,8 @@ struct ScenarioOptions {
   // Sensor displacement (seed Table 6.2 "1° displacement"): fixed rotation of the sensor frame
   // relative to B, applied to the true body vector before the noise (identity = none).
   Quatd sun_displacement, mag_displacement;
+  // Magnetorquer dipole held by the truth [A m²] (e.g. −magnet: a pointing loop cancelling it).
+  Vec3d coil_dipole_B = Vec3d::Zero();
 };
 
 class Scenario {
@@ -67,7 +69,7 @@ class Scenario {
     m.gyro_meas = s_.omega_BN_B + o_.gyro_bias + o_.gyro_sigma * gauss3();
     const Vec3d magnet_B(0, 0, 0.003);  // [A m²]
     m.torque_known_B = magnet_B.cross(m.mag_B_meas_nT * 1e-9);
-    const Vec3d torque_true = magnet_B.cross(b_B * 1e-9) + o_.disturbance_Nm * gauss3();
+    const Vec3d torque_true = (magnet_B + o_.coil_dipole_B).cross(b_B * 1e-9) + o_.disturbance_Nm * gauss3();
     adcs::sim::step(s_, inertia_, torque_true, dt);
     t_ += dt;
     return m;

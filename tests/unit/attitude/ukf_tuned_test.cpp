@@ -35,12 +35,13 @@ struct Result {
   std::vector<double> sunlit, eclipse;
   double conv_s = -1;  // last time the error was ≥ 5°
   Vec3d gyro_bias = Vec3d::Zero(), mag_bias_nT = Vec3d::Zero();
+  std::vector<double> rate_err;  // [deg/s] |ω̂ − ω| after 1000 s
   int faults = 0;
   bool finite = true;
 };
 
 template <class T>
-Result run(const ScenarioOptions& so, bool gyro_prop, double t_end = 6000.0) {
+Result run(const ScenarioOptions& so, bool gyro_prop, double t_end = 6000.0, bool tell_dipole = false) {
   constexpr int kSub = 10;  // gyro samples per 1 Hz step
   Scenario sc(so);
   est::AttitudeUkf<T, true> f;
@@ -79,6 +80,7 @@ Result run(const ScenarioOptions& so, bool gyro_prop, double t_end = 6000.0) {
     in.mag_B_nT = m.mag_B_meas_nT.cast<T>(); in.mag_N_nT = m.mag_N_nT.cast<T>();
     in.mag_fresh = true;
     in.omega_meas_B = g.cast<T>(); in.gyro_fresh = true;
+    if (tell_dipole) in.dipole_B = so.coil_dipole_B.cast<T>();
     if (f.step(in) != Status::Ok) ++r.faults;
     const auto& o = f.output().value;
     const Quatd qe = o.q_BN.template cast<double>();
@@ -86,6 +88,7 @@ Result run(const ScenarioOptions& so, bool gyro_prop, double t_end = 6000.0) {
     const double ang = rad2deg(angle_between(qe, m.q_BN));
     if (ang >= 5.0) r.conv_s = m.t_s;
     if (m.t_s <= 1000) continue;
+    r.rate_err.push_back(rad2deg((o.omega_BN_B.template cast<double>() - m.omega_BN_B).norm()));
     ((m.eclipse || (ecl_out > 0 && m.t_s <= ecl_out + 5)) ? r.eclipse : r.sunlit).push_back(ang);
     r.gyro_bias = o.gyro_bias_B.template cast<double>();
     r.mag_bias_nT = o.mag_bias_B_nT.template cast<double>();
@@ -147,6 +150,27 @@ TEST(UkfTuned, SensorDisplacementAndInertiaErrorRegression) {
   EXPECT_LE(pct(rg.eclipse, 0.95), 4.0);
   EXPECT_LE(rg.conv_s, 300.0);
   EXPECT_EQ(rg.faults, 0);
+}
+
+}  // namespace
+
+namespace {
+
+// Actuation input (UkfInput::dipole_B, issue H): the truth holds coils that cancel the magnet
+// (net dipole 0, as the pointing loop does). Told the coil dipole, the filter's dynamics match
+// the truth; not told, it predicts the magnet's ~1e-7 N m torque, which the gyro bias
+// absorbs, and the rate estimate drifts (the session-3 pointing defect, docs/POINTING.md).
+TEST(UkfTuned, CoilDipoleInputKeepsTheRateWhenCoilsCancelTheMagnet) {
+  ScenarioOptions so;
+  so.coil_dipole_B = Vec3d(0, 0, -0.003);
+  const Result told = run<float>(so, false, 4000.0, true);
+  const Result blind = run<float>(so, false, 4000.0, false);
+  print("coils cancel the magnet, dipole input", told);
+  print("coils cancel the magnet, no dipole input", blind);
+  std::printf("MEASURED rate error p95: told %.4f, blind %.4f deg/s\n", pct(told.rate_err, 0.95), pct(blind.rate_err, 0.95));
+  EXPECT_LE(pct(told.sunlit, 0.95), 1.5);        // the issue-G goal holds with the coils on
+  EXPECT_LE(pct(told.rate_err, 0.95), 0.03);     // [deg/s]
+  EXPECT_GE(pct(blind.rate_err, 0.95), 2.0 * pct(told.rate_err, 0.95));  // the input matters
 }
 
 }  // namespace

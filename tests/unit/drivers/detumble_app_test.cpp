@@ -5,6 +5,7 @@
 // out-of-range samples, a stuck sensor, one unit spiking, garbage from both units.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -207,6 +208,27 @@ TEST(Adcs2Detumble, RaisesArbitrationWhileDrivingAndFloatChainOpposesBdot) {
   bd.run(app, 10200000);
   EXPECT_FALSE(bd.arb.level);
   EXPECT_EQ(bd.mask(), 0);
+}
+
+// The realised dipole for the estimator (DetumbleTelemetry::m_avg_B_uAm2, issue H): command
+// within ±m_max times the air-core on-time 8800/10000 (Table 3.8 timing) while driving, 0 when
+// the coils are off.
+TEST(Adcs2Detumble, RealisedDipoleIsTheCommandTimesTheOnTime) {
+  Board bd;
+  adcs::fw::Adcs2App app(bd.hw());
+  ASSERT_EQ(app.init(), adcs::Status::Ok);
+  bd.run(app, 10000000);
+  const adcs::fw::DetumbleTelemetry& tm = app.telemetry();
+  int nonzero = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t m = std::max<std::int64_t>(-kMmaxUAm2, std::min<std::int64_t>(kMmaxUAm2, tm.m_B_uAm2[i]));
+    EXPECT_NEAR(tm.m_avg_B_uAm2[i], m * 8800 / 10000, 1) << "axis " << i;
+    nonzero += tm.m_avg_B_uAm2[i] != 0 ? 1 : 0;
+  }
+  EXPECT_GE(nonzero, 2);  // B-dot drives x and y for a spin about z
+  app.set_detumble_enabled(false);
+  bd.run(app, 10200000);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(app.telemetry().m_avg_B_uAm2[i], 0);
 }
 
 // ---- bad input (issue D acceptance) ----

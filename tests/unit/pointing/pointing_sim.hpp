@@ -42,7 +42,7 @@ inline Vec3d field_N(const Vec3d& r) {  // [T]
 }
 
 struct Body {
-  Vec3d J{0.0017, 0.0022, 0.0022};
+  Vec3d J{0.0022, 0.0022, 0.0017};  // Table B.2 in B (minor axis z_B)
   Quatd q_BN{};
   Vec3d w_B{};
   Vec3d omega_dot(const Vec3d& w, const Vec3d& tau) const {
