@@ -71,12 +71,17 @@ TEST(SimPointing, NadirWithEstimatorInTheLoop) {
   report("H.nadir.acquisition_time", num(j["acquisition_time_s"]), "s", "(after the POINTING entry)", true);
   report("H.nadir.knowledge_error_p95", num(j["pointing_knowledge_error_deg"]["p95"]), "deg", "(estimate vs truth)", true);
   report("H.nadir.control_error_p95", num(j["pointing_control_error_deg"]["p95"]), "deg", "(estimate vs reference)", true);
-  // Asserted: what works (the loop runs in POINTING with a valid estimate and within the power
-  // budget). Acquisition is NOT reached (docs/POINTING.md "Firmware": the error drifts at
-  // ~0.01 deg/s whatever the gains; open defect), so it is reported, not asserted.
+  // Asserted: what works. Since the UKF gets the coil dipole (UkfInput::dipole_B) and the
+  // Table B.2 inertia in B, the loop acquires (20 396 s, 3.4 orbits after entry) and holds the
+  // per-axis Euler requirement; the angle 2σ (13.1° / 11.1°) misses 10° sunlit: regression
+  // bounds with margin, the limiting factor in docs/POINTING.md "Gains".
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
+  EXPECT_LE(num(j["acquisition_time_s"]), 25000.0);
+  EXPECT_LE(s2, 16.0);
+  EXPECT_LE(e2, 15.0);  // the eclipse requirement
+  EXPECT_LE(ek, 15.0);
   EXPECT_LE(pw, 65.0);
-  EXPECT_LE(num(j["pointing_knowledge_error_deg"]["p95"]), 10.0);
+  EXPECT_LE(num(j["pointing_knowledge_error_deg"]["p95"]), 4.0);  // 3.04 measured (session 3: 2–6)
   EXPECT_GT(num(j["pointing_states"]["active"], 0.0), 0.9 * 10.0 * num(j["pointing_time_s"], 0.0));
 }
 
@@ -95,6 +100,9 @@ TEST(SimPointing, NadirHoldFromTheReference) {
   const Json& e = j["pointing_error_by_ref_deg"]["3"];
   const double h2 = num(e["two_sigma"]);
   report("H.nadir_hold.two_sigma", h2, "deg", "<= 5 (goal sunlit)", h2 <= 5.0);
+  if (!std::getenv("ADCS_POINT_SHORT")) {
+    EXPECT_LE(h2, 16.0);  // 12.98 measured (session 3: 153)
+  }
   EXPECT_LE(num(j["pointing_knowledge_error_deg"]["p95"]), 12.0);  // the estimator keeps up (6000 s run: 6.2; the first 100 s ~11)
 }
 

@@ -1,4 +1,4 @@
-// Closed loop on the TRUE state (pointing_sim.hpp): nadir pointing from a detumbled state,
+// Closed loop on the TRUE state (pointing_sim.hpp, Table B.2 inertia in B): nadir pointing from a detumbled state,
 // acquisition within 4 orbits, then 3 orbits of statistics. Measured numbers and why the
 // goals (2σ ≤ 5° sunlit / 8° eclipse) and, in 3 of 20 seeds, the sunlit requirement (10°) are
 // not met from random attitudes: docs/POINTING.md. Asserted: the envelope of 20 seeds

@@ -2,6 +2,7 @@
 // inputs) and the rate guard.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "control/pointing/controller.hpp"
@@ -54,6 +55,54 @@ TEST(PointingController, CompensatesTheMagnetAtZeroError) {
   // τ_des = 0: the coils cancel the magnet: duty · m = −m_pm = (0, 0, 0.003).
   EXPECT_NEAR(cfg.duty * out.m_B.value.z(), 0.003F, 1e-7F);
   EXPECT_NEAR(out.m_B.value.x(), 0.0F, 1e-9F);
+}
+
+// PointingIntegral: τ_i = −k_i ⊙ δθ Δt per step (Δt from the time stamps), nothing at the first
+// step, above the window or after a gap > 10 s, each axis clamped to ±integral_max_Nm.
+TEST(PointingController, IntegralAccumulatesInsideTheWindowAndClamps) {
+  PointingConfig cfg = PointingConfig::designed();
+  cfg.ki_B = math::Vec3f(1e-11F, 2e-11F, 0.0F);
+  cfg.integral_max_Nm = 5e-9F;
+  const StampedReference ref = inertial_hold_reference(math::Quatf(), 0);
+  const math::Quatf q = math::from_rotation_vector<float>(math::Vec3f(0.02F, -0.01F, 0.03F));
+  const math::Vec3f dth = math::small_angle_error(math::attitude_error(q, math::Quatf()));
+  const math::Vec3f b(20, -10, 30);
+  PointingIntegral st;
+  PointingInput in = input(q, math::Vec3f::Zero(), b);
+  for (int k = 0; k <= 10; ++k) {
+    in.t_us = TimeUs(k) * 1000000U;  // 1 Hz
+    (void)pointing_step(cfg, in, ref, &st);
+  }
+  // 10 steps of 1 s: −k_i δθ · 10 s.
+  EXPECT_NEAR(st.tau_i_B.x(), -1e-11F * dth.x() * 10.0F, 1e-15F);
+  EXPECT_NEAR(st.tau_i_B.y(), -2e-11F * dth.y() * 10.0F, 1e-15F);
+  EXPECT_EQ(st.tau_i_B.z(), 0.0F);
+  // The integral is in the output torque: τ_des differs from the PD's by τ_i.
+  in.t_us += 1000000U;
+  const math::Vec3f before = st.tau_i_B - math::Vec3f(1e-11F * dth.x(), 2e-11F * dth.y(), 0.0F);
+  const PointingOutput with = pointing_step(cfg, in, ref, &st);
+  const PointingOutput pd = pointing_step(cfg, in, ref);
+  EXPECT_LT((with.tau_des_B - pd.tau_des_B - before).norm(), 1e-15F);
+  // A gap > 10 s adds nothing; outside the window nothing either.
+  const math::Vec3f held = st.tau_i_B;
+  in.t_us += 60000000U;
+  (void)pointing_step(cfg, in, ref, &st);
+  EXPECT_EQ(st.tau_i_B, held);
+  const PointingInput far = input(math::from_rotation_vector<float>(math::Vec3f(0.6F, 0, 0)), math::Vec3f::Zero(), b);
+  PointingInput f2 = far;
+  f2.t_us = in.t_us + 1000000U;
+  (void)pointing_step(cfg, f2, ref, &st);
+  EXPECT_EQ(st.tau_i_B, held);  // 34° > 20° window
+  // Clamp: a large gain saturates at ±integral_max_Nm.
+  cfg.ki_B = math::Vec3f::Constant(1e-6F);
+  for (int k = 0; k < 5; ++k) {
+    in.t_us += 1000000U;
+    (void)pointing_step(cfg, in, ref, &st);
+  }
+  EXPECT_FLOAT_EQ(std::abs(st.tau_i_B.x()), 5e-9F);
+  EXPECT_FLOAT_EQ(std::abs(st.tau_i_B.z()), 5e-9F);
+  st.reset();
+  EXPECT_EQ(st.tau_i_B, math::Vec3f::Zero());
 }
 
 TEST(PointingController, SaturationKeepsTheDirectionAndTheLimit) {
