@@ -67,6 +67,14 @@ inline constexpr const char* kTelemetryHelp[] = {
     "Low 32 bits of the last accepted sequence number (ground counter resynchronisation).",
     "Power-ons since deployment (persisted).",
     "Reset cause of this boot (modes::ResetCause: 0 power-on, 1 brown-out, 2 watchdog, 3 software, 4 external, 5 unknown).",
+    "Board uptime at the verdict of the last DIAGNOSTICS run of this boot (0: none yet). docs/MODES.md DIAGNOSTICS.",
+    "Verdict of the last DIAGNOSTICS (modes::DiagResult: 0 none yet, 1 pass, 2 recovered (a unit failed, a working set remains), 3 no working set: actuators prohibited).",
+    "Magnetometer units at the last DIAGNOSTICS: bits 0-3 unit 0, bits 4-7 unit 1 (modes::SensorFault: 0 ok, 1 bus, 2 stuck, 3 noisy, 4 out of range).",
+    "DIAGNOSTICS actuator check: bit d-1 = driver d changed the field with the right sign and 30-300 % of its signature.",
+    "DIAGNOSTICS actuator check: bit d-1 = driver d failed twice (latched, working set switched).",
+    "DIAGNOSTICS gyro check (ADCS2): bits 0-2 axis x/y/z unreadable, 3-5 null offset beyond 30+5 deg/s, 6-8 noise above 0.6 deg/s, 9-11 stuck (counts within +-4), bit 15 check ran.",
+    "DIAGNOSTICS sun-panel check (ADCS2), face f = +x -x +y -y +z -z: bits 0-5 board not answering, 6-11 reading out of range, 12-17 temperature implausible, bit 18 more than 3 faces lit, bit 19 current sum too high, bit 31 check ran.",
+    "Gyro axes latched by the FDI (ADCS2, bit a = axis x/y/z: dead, stuck or noisy); non-zero: the estimator runs without the gyro.",
 };
 inline constexpr const char* kBufferHelp[] = {
     "One row per second while SAMPLE runs (ring of 64 rows).",

@@ -16,6 +16,20 @@ namespace {
 volatile std::sig_atomic_t g_watch_stop = 0;
 void on_sigint(int /*sig*/) { g_watch_stop = 1; }
 
+/// "not run", "ok" or the failed gyro checks, e.g. "x stuck, y noise" (telemetry diag_gyro).
+std::string diag_gyro_text(std::uint32_t b) {
+  if ((b & 0x8000U) == 0) return "not run";
+  static const char* const kCheck[] = {"unreadable", "offset", "noise", "stuck"};
+  std::string t;
+  for (int c = 0; c < 4; ++c) {
+    for (int a = 0; a < 3; ++a) {
+      if (((b >> (3 * c + a)) & 1U) == 0) continue;
+      t += (t.empty() ? "" : ", ") + std::string(1, static_cast<char>('x' + a)) + " " + kCheck[c];
+    }
+  }
+  return t.empty() ? "ok" : t;
+}
+
 nlohmann::json decode_telemetry(const csp::Packet& r, std::string& text) {
   nlohmann::json j = nlohmann::json::object();
   std::size_t off = 1;
@@ -31,6 +45,22 @@ nlohmann::json decode_telemetry(const csp::Packet& r, std::string& text) {
     if (std::string(f.name) == "state" && v.i >= 0 && static_cast<std::size_t>(v.i) < dict::kNumStates) {
       val += std::string(" (") + dict::kStateNames[v.i] + ")";
       j["state_name"] = dict::kStateNames[v.i];
+    }
+    // DIAGNOSTICS result table (docs/MODES.md): masks in hex, the verdict and the failed checks by name.
+    if (std::string(f.unit) == "bitmask") {
+      char hex[24];
+      std::snprintf(hex, sizeof hex, "0x%llX", static_cast<unsigned long long>(v.i));
+      val = hex;
+    }
+    if (std::string(f.name) == "diag_result" && v.i >= 0 && v.i <= 3) {
+      static const char* const kVerdict[] = {"none", "pass", "recovered", "no working set"};
+      val += std::string(" (") + kVerdict[v.i] + ")";
+      j["diag_result_name"] = kVerdict[v.i];
+    }
+    if (std::string(f.name) == "diag_gyro") {
+      const std::string failed = diag_gyro_text(static_cast<std::uint32_t>(v.i));
+      val += " (" + failed + ")";
+      j["diag_gyro_text"] = failed;
     }
     std::snprintf(line, sizeof line, "  %-20s %16s %s\n", f.name, val.c_str(),
                   std::string(f.unit) == "-" ? "" : f.unit);

@@ -10,7 +10,7 @@
 namespace adcs::dict {
 
 /// CRC-32 (zlib) of the canonical JSON of dictionary/adcs.json; CMP ident reports it.
-inline constexpr std::uint32_t kDictionaryHash = 0x3B7C1E82u;
+inline constexpr std::uint32_t kDictionaryHash = 0x267AF6A6u;
 
 inline constexpr std::uint8_t kTelecommandPort = 10;
 inline constexpr std::uint8_t kParameterPort = 11;
@@ -109,6 +109,14 @@ inline constexpr std::uint8_t kKeyId = 15;
 inline constexpr std::uint8_t kAuthSeq = 16;
 inline constexpr std::uint8_t kBootCount = 17;
 inline constexpr std::uint8_t kResetCause = 18;
+inline constexpr std::uint8_t kDiagTS = 19;
+inline constexpr std::uint8_t kDiagResult = 20;
+inline constexpr std::uint8_t kDiagMag = 21;
+inline constexpr std::uint8_t kDiagCoilPass = 22;
+inline constexpr std::uint8_t kDiagCoilFail = 23;
+inline constexpr std::uint8_t kDiagGyro = 24;
+inline constexpr std::uint8_t kDiagSun = 25;
+inline constexpr std::uint8_t kGyroFaults = 26;
 }  // namespace tlm
 namespace buffer {
 inline constexpr std::uint8_t kHousekeeping = 1;
@@ -234,6 +242,14 @@ inline constexpr FieldSpec kTelemetry[] = {
     {"auth_seq", 16, ValueType::U32, "-"},
     {"boot_count", 17, ValueType::U16, "-"},
     {"reset_cause", 18, ValueType::U8, "enum"},
+    {"diag_t_s", 19, ValueType::U32, "s"},
+    {"diag_result", 20, ValueType::U8, "enum"},
+    {"diag_mag", 21, ValueType::U8, "bitmask"},
+    {"diag_coil_pass", 22, ValueType::U16, "bitmask"},
+    {"diag_coil_fail", 23, ValueType::U16, "bitmask"},
+    {"diag_gyro", 24, ValueType::U16, "bitmask"},
+    {"diag_sun", 25, ValueType::U32, "bitmask"},
+    {"gyro_faults", 26, ValueType::U8, "bitmask"},
 };
 inline constexpr std::uint8_t kBufferColumns[] = {0, 1, 3, 5};
 inline constexpr BufferSpec kBuffers[] = {

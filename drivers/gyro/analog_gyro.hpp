@@ -40,6 +40,9 @@ struct GyroFaults {
 struct GyroSample {
   math::Vec3f omega_B = math::Vec3f::Zero();  //!< [rad/s] body axes, bias NOT removed
   std::uint8_t axis_valid = 0;                //!< bit i: body axis i valid
+  std::uint8_t axis_read = 0;                 //!< bit i: body axis i read (ADC ok, not at a rail)
+  std::uint8_t axis_saturated = 0;            //!< bit i: body axis i |ω| at or beyond the range
+  std::uint16_t counts[3] = {0, 0, 0};        //!< [counts] raw ADC of body axis i (FDI stuck check)
   bool temp_compensated = false;
 };
 

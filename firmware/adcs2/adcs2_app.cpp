@@ -54,7 +54,7 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs2App*>(self);
   ++app->core_.counters().control_cycles;
   const ModeDecision d = app->modes_.decide();  // Table 3.11 for the present mode
-  if (estimator_runs(d, app->modes_.mode())) app->est_.sample_gyro(now_us);  // 10 Hz gyro into the 1 Hz estimation (issue G)
+  app->gyro_and_diagnostics(now_us, estimator_runs(d, app->modes_.mode()));
   const bool point = pointing_drives(d);
   if (point) {
     const auto& m = app->point_.dipole();  // zero while the pointing task has no valid command
@@ -87,6 +87,40 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
   }
   const DetumbleTelemetry& tm = app->chain_.telemetry();
   app->modes_.step(now_us, tm.detumbled && tm.detumbled_valid, app->rate());
+}
+
+// 10 Hz gyro into the 1 Hz estimation (issue G) and the gyro FDI; in DIAGNOSTICS the gyro and
+// the sun panels into the sensor checks (issue F, sensor_diag.hpp), whose verdict reaches the
+// mode core after ModeCore::kDiagSamples periods. A gyro axis latched by the FDI takes the gyro
+// out of the filter (EstimationTask::set_gyro_usable: UKF on its dynamics model).
+void Adcs2App::gyro_and_diagnostics(TimeUs now_us, bool estimating) {
+  const bool diag = modes_.mode() == modes::Mode::Diagnostics;
+  if (!diag) {
+    diag_sent_ = false;
+    if (diag_.gyro_samples() != 0 || diag_.sun_samples() != 0) diag_.start();  // a run cut short
+  }
+  if (!est_.configured() || (!estimating && !diag)) return;  // no gyro sampled (Table 3.11)
+  if (estimating) est_.sample_gyro(now_us);
+  else est_.read_gyro(now_us);
+  const Stamped<drivers::GyroSample>& g = est_.last_gyro();
+  modes::GyroReading r{};
+  r.read_ok = g.value.axis_read;
+  r.saturated = g.value.axis_saturated;
+  for (int a = 0; a < 3; ++a) {
+    r.counts[a] = g.value.counts[a];
+    r.w_mdps[a] = std::int32_t(g.value.omega_B[a] * 57295.78f);  // [rad/s] -> [mdeg/s]
+  }
+  modes_.gyro_sample(r);
+  if (diag && !diag_sent_) {
+    diag_.gyro(g);
+    diag_.sun(est_.read_sun_panels(now_us));
+    if (diag_.gyro_samples() >= int(ModeCore::kDiagSamples)) {
+      modes_.sensor_diag(diag_.result());
+      diag_.start();
+      diag_sent_ = true;
+    }
+  }
+  est_.set_gyro_usable(modes_.supervisor().gyro_failed() == 0);
 }
 
 void Adcs2App::estimation_slot(void* self, TimeUs now_us) {

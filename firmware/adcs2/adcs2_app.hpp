@@ -21,6 +21,7 @@
 #include "firmware/common/null_hal.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
 #include "firmware/adcs2/pointing_task.hpp"
+#include "firmware/adcs2/sensor_diag.hpp"
 
 namespace adcs::fw {
 
@@ -64,6 +65,7 @@ class Adcs2App {
  private:
   static void control_slot(void* self, TimeUs now_us);
   static void estimation_slot(void* self, TimeUs now_us);
+  void gyro_and_diagnostics(TimeUs now_us, bool estimating);
 
   NullBoard null_;
   hal::Clock& clock_;
@@ -73,6 +75,8 @@ class Adcs2App {
   BoardApp core_;
   EstimationTask est_;
   PointingTask point_;
+  SensorDiag diag_;  //!< DIAGNOSTICS gyro / sun-panel checks (sensor_diag.hpp)
+  bool diag_sent_ = false;
   hal::Watchdog* watchdog_;
   bool detumble_permit_ = true;
   modes::RateInput rate_{};  //!< |ω| for the mode machine (estimator, issue G; invalid until then)

@@ -59,9 +59,34 @@ Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
   return Status::Ok;
 }
 
+void EstimationTask::read_gyro(TimeUs now_us) {
+  last_gyro_ = configured_ ? gyro_.read(now_us, NAN) : Stamped<drivers::GyroSample>{};  // no gyro thermometer modelled
+}
+
+Status EstimationTask::set_tle(const char* line1, const char* line2) {
+  if (line1 == nullptr || line2 == nullptr) return Status::InvalidArgument;
+  est::Tle tle;
+  if (!est::parse_tle(line1, line2, tle).ok()) return Status::InvalidArgument;
+  est::Sgp4 fresh;
+  if (fresh.init(tle) != est::Sgp4Error::None) return Status::InvalidArgument;
+  if (configured_) sgp4_ = fresh;
+  return Status::Ok;
+}
+
+void EstimationTask::set_time_reference(const est::JulianDate& utc_at_t0, TimeUs t0_us) {
+  cfg_.utc_at_t0 = utc_at_t0;
+  cfg_.t0_us = t0_us;
+  igrf_day_ = -1.0;  // the IGRF date follows the clock at the next step
+}
+
 void EstimationTask::sample_gyro(TimeUs now_us) {
   if (!configured_) return;
-  const Stamped<drivers::GyroSample> g = gyro_.read(now_us, NAN);  // no gyro thermometer modelled
+  read_gyro(now_us);
+  const Stamped<drivers::GyroSample>& g = last_gyro_;
+  if (!gyro_usable_) {
+    ++tm_.gyro_excluded;
+    return;
+  }
   if (!g.valid) {
     ++tm_.gyro_invalid;
     return;

@@ -108,6 +108,7 @@ struct EstimationTelemetry {
   bool eclipse = false;                               //!< onboard model (illuminated fraction < 0.95)
   std::uint8_t sun_flag = 0;                          //!< est::sun::SunFlag of the last sun vector
   std::uint32_t steps = 0, inits = 0, gyro_samples = 0, gyro_invalid = 0;
+  std::uint32_t gyro_excluded = 0;                    //!< 10 Hz samples left out: FDI gyro fault
   std::uint8_t sgp4_error = 0;                        //!< est::Sgp4Error of the last propagation
   std::uint8_t model_faults = 0;                      //!< bit 0 SGP4, bit 1 IGRF date out of range, bit 2 IGRF field
 };
@@ -118,8 +119,16 @@ class EstimationTask {
   /// Parses the TLE, initialises SGP4 and the filter; adc nullptr: no gyros/sun sensors.
   [[nodiscard]] Status configure(const EstimationConfig& cfg, hal::Adc* adc);
   bool configured() const { return configured_; }
-  /// 10 Hz: one gyro sample into the running mean.
+  /// 10 Hz: one gyro sample into the running mean (not while the FDI excludes the gyro).
   void sample_gyro(TimeUs now_us);
+  /// One gyro read without the mean (DIAGNOSTICS); last_gyro() holds it, as after sample_gyro.
+  void read_gyro(TimeUs now_us);
+  const Stamped<drivers::GyroSample>& last_gyro() const { return last_gyro_; }
+  /// FDI (docs/MODES.md): false leaves the gyro out of the filter (UKF on its dynamics model).
+  void set_gyro_usable(bool on) { gyro_usable_ = on; }
+  bool gyro_usable() const { return gyro_usable_; }
+  /// One sun-panel read now (DIAGNOSTICS sensor check); invalid when not configured.
+  Stamped<drivers::SunPanelsSample> read_sun_panels(TimeUs now_us) { return sun_panels_.read(now_us); }
   /// 1 Hz: models, measurements, Wahba/UKF. mag: the voted field of this period.
   void step(TimeUs now_us, const DetumbleTelemetry& mag);
 
@@ -150,6 +159,8 @@ class EstimationTask {
   drivers::SunPanels sun_panels_{nullptr, drivers::SunPanelsConfig{}};
   math::Vec3f gyro_sum_ = math::Vec3f::Zero();
   int gyro_n_ = 0;
+  Stamped<drivers::GyroSample> last_gyro_{};
+  bool gyro_usable_ = true;
   math::Vec3f sun_N_ = math::Vec3f::UnitX(), b_N_nT_ = math::Vec3f::Zero();
   math::Vec3f r_N_km_ = math::Vec3f::Zero();
   math::Vec3f v_N_km_s_ = math::Vec3f::Zero();

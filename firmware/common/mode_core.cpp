@@ -46,6 +46,7 @@ modes::SupervisorConfig ModeCore::supervisor_config() const {
   c.magnetorquer_set = cfg_.magnetorquer_set;
   c.drivers_enabled = cfg_.drivers_enabled;
   c.mag.noise_d2_limit = kMagNoiseD2Limit_nT2;
+  if (board_ == modes::Board::Adcs2) c.gyro = modes::kAdcs2GyroHealth;
   return c;
 }
 
@@ -172,6 +173,12 @@ void ModeCore::diag_coil_check(int driver, const modes::CoilTrial& t) {
   }
 }
 
+void ModeCore::sensor_diag(const SensorDiagResult& r) {
+  if (machine_.mode() != modes::Mode::Diagnostics) return;
+  sensor_diag_ = r;
+  for (int a = 0; a < 3; ++a) sup_.latch_gyro(static_cast<std::uint8_t>(1U << a), r.gyro_fault[a]);
+}
+
 modes::DiagResult ModeCore::diagnostics_verdict() {
   if (diag_periods_ < kDiagSamples) return modes::DiagResult::Pending;
   const bool coils_done = (diag_pass_ | diag_fail_) == 0x01FF;  // all nine drivers checked
@@ -184,6 +191,10 @@ modes::DiagResult ModeCore::diagnostics_verdict() {
     if (sup_.mag_fault(u) != modes::SensorFault::None) return modes::DiagResult::Recovered;
   }
   if (diag_fail_ != 0) return modes::DiagResult::Recovered;
+  if ((sensor_diag_.gyro & static_cast<std::uint16_t>(~kDiagGyroRan)) != 0 ||
+      (sensor_diag_.sun & ~static_cast<std::uint32_t>(kDiagSunRan)) != 0) {
+    return modes::DiagResult::Recovered;
+  }
   return modes::DiagResult::Pass;
 }
 
@@ -197,6 +208,16 @@ void ModeCore::step(TimeUs now_us, bool detumble_done, modes::RateInput rate) {
   in.faults = start_ == StartMode::Boot ? sup_.faults() : 0;
   if (sup_.drivers_enabled() != cfg_.drivers_enabled) sup_.set_drivers_enabled(cfg_.drivers_enabled);
   if (machine_.mode() == modes::Mode::Test && test_periods_ < 0xFFFFFFFFU) ++test_periods_;
+  if (in.diag != modes::DiagResult::Pending) {
+    report_.t_s = static_cast<std::uint32_t>(t / 1000U);
+    report_.result = static_cast<std::uint8_t>(in.diag);
+    report_.mag = static_cast<std::uint8_t>(static_cast<unsigned>(sup_.mag_fault(0)) |
+                                            (static_cast<unsigned>(sup_.mag_fault(1)) << 4U));
+    report_.coil_pass = diag_pass_;
+    report_.coil_fail = diag_fail_;
+    report_.gyro = sensor_diag_.gyro;
+    report_.sun = sensor_diag_.sun;
+  }
   machine_.step(in);
   maybe_retry(t);
   drain(t);
@@ -253,6 +274,7 @@ void ModeCore::drain(std::uint64_t t_ms) {
     diag_pass_ = 0;
     diag_fail_ = 0;
     diag_probes_ = 0;
+    sensor_diag_ = SensorDiagResult{};
     for (std::uint8_t& f : diag_fails_) f = 0;
     fed_since_entry_ = false;
   }

@@ -97,6 +97,43 @@ struct ModeCounters {
   std::uint32_t persist_failures = 0;
 };
 
+/// DIAGNOSTICS result bits of the ADCS2 sensor checks (firmware/adcs2/sensor_diag.hpp).
+enum DiagGyroBits : std::uint16_t {
+  kDiagGyroUnreadable = 0x0007,  //!< bit a: axis a unreadable (ADC error / rail) in most samples
+  kDiagGyroOffset = 0x0038,      //!< bit 3+a: |mean rate| beyond rate guard + offset tolerance
+  kDiagGyroNoise = 0x01C0,       //!< bit 6+a: second-difference noise above the bound
+  kDiagGyroStuck = 0x0E00,       //!< bit 9+a: raw counts within ±4 over the whole window
+  kDiagGyroRan = 0x8000,         //!< the check ran (0: no gyro data, e.g. ADCS1 or no ADC)
+};
+enum DiagSunBits : std::uint32_t {
+  kDiagSunUnreadable = 0x0000003FU,  //!< bit f: face f's board does not answer (read errors)
+  kDiagSunRange = 0x00000FC0U,       //!< bit 6+f: photodiode saturated or above 1.5 i_max
+  kDiagSunTemp = 0x0003F000U,        //!< bit 12+f: temperature unreadable or outside [-80, 120] °C
+  kDiagSunTooManyLit = 0x00040000U,  //!< more than 3 faces lit beyond dark + X
+  kDiagSunSum = 0x00080000U,         //!< sum of currents above sqrt(3) i_max + albedo allowance
+  kDiagSunRan = 0x80000000U,
+};
+
+/// The ADCS2 sensor checks of one DIAGNOSTICS run (SensorDiag -> ModeCore::sensor_diag).
+struct SensorDiagResult {
+  std::uint16_t gyro = 0;  //!< DiagGyroBits
+  std::uint32_t sun = 0;   //!< DiagSunBits
+  /// Axes to latch in the supervisor (unreadable -> Bus, stuck -> Stuck, noise -> Noisy); an
+  /// offset failure is reported only (it cannot be told from a rotation beyond the guard).
+  modes::SensorFault gyro_fault[3] = {modes::SensorFault::None, modes::SensorFault::None, modes::SensorFault::None};
+};
+
+/// The result table of the last DIAGNOSTICS run (telemetry diag_*, docs/MODES.md).
+struct DiagReport {
+  std::uint32_t t_s = 0;       //!< [s] board uptime when the verdict was given (0: none this boot)
+  std::uint8_t result = 0;     //!< modes::DiagResult (0 Pending: none yet)
+  std::uint8_t mag = 0;        //!< SensorFault of unit 0 (bits 0-3) and unit 1 (bits 4-7)
+  std::uint16_t coil_pass = 0; //!< diag_coil_pass()
+  std::uint16_t coil_fail = 0; //!< diag_coil_fail()
+  std::uint16_t gyro = 0;      //!< DiagGyroBits
+  std::uint32_t sun = 0;       //!< DiagSunBits
+};
+
 /// NVM in RAM for boards without an EEPROM (QEMU images, clock-only constructors).
 class RamNvm final : public hal::Nvm {  // NOLINT(cppcoreguidelines-virtual-class-destructor): final, owned by value
  public:
@@ -140,6 +177,11 @@ class ModeCore {
   /// A completed coil probe of the detumble chain (drivers/hbridge/coil_signature.hpp): one
   /// FDI trial of that driver against the calibrated signature, with the healthy units.
   void coil_probe(const drivers::CoilProbe& p, std::int32_t lsb_nT);
+  /// ADCS2: one 10 Hz gyro sample into the gyro FDI (Supervisor::gyro_sample).
+  void gyro_sample(const modes::GyroReading& r) { sup_.gyro_sample(r); }
+  /// ADCS2: the sensor checks of this DIAGNOSTICS (before its verdict): bits into the report,
+  /// failed gyro axes latched; a failed check makes the verdict Recovered.
+  void sensor_diag(const SensorDiagResult& r);
   /// End of the control period: diagnostics verdict, FDI faults, machine step, persistence, log.
   void step(TimeUs now_us, bool detumble_done, modes::RateInput rate);
   /// 1 Hz: background scrubbing of the parameter store (one record per call).
@@ -174,6 +216,8 @@ class ModeCore {
   /// 30..300 % of the calibrated signature / failed kDiagCoilFails times (latched) / not run.
   std::uint16_t diag_coil_pass() const { return diag_pass_; }
   std::uint16_t diag_coil_fail() const { return diag_fail_; }
+  /// The result table of the last DIAGNOSTICS verdict of this boot (telemetry).
+  const DiagReport& diag_report() const { return report_; }
   Status init_status() const { return init_status_; }
   /// Transitions, telecommand results and FDI events, oldest first (telemetry / log drains it).
   Log& log() { return log_; }
@@ -206,6 +250,8 @@ class ModeCore {
   std::uint16_t diag_fail_ = 0;
   std::uint8_t diag_fails_[modes::kDrivers]{};
   std::uint8_t diag_probes_ = 0;  //!< probe results in this DIAGNOSTICS (saturating)
+  SensorDiagResult sensor_diag_{};  //!< ADCS2 sensor checks of this DIAGNOSTICS
+  DiagReport report_{};
   std::uint16_t override_on_ = 0;   //!< bit d-1: ADCS2_EN_DRIVER d in force
   std::uint16_t override_off_ = 0;  //!< bit d-1: ADCS2_DIS_DRIVER d in force
   modes::TestSequence test_seq_{};   //!< read from the store at TEST entry

@@ -18,6 +18,8 @@ class SimAdc final : public hal::Adc {
       : bits_(bits), v_ref_(v_ref), noise_(noise_counts), rng_(rng) {}
 
   void connect(std::uint8_t channel, Source source);
+  /// The source of a channel (empty if unconnected): fault injection saves and restores it.
+  Source source(std::uint8_t channel) const { return channel < src_.size() ? src_[channel] : Source{}; }
 
   Status read(std::uint8_t channel, std::uint16_t& counts) override;
   std::uint8_t resolution_bits() const override { return bits_; }

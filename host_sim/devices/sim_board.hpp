@@ -90,6 +90,7 @@ class SimBoard {
   hal::Clock& clock() { return clock_; }
   hal::I2cMaster& i2c() { return i2c_; }
   hal::Adc& adc() { return adc_; }
+  SimAdc& sim_adc() { return adc_; }  //!< channel sources (fault injection)
   /// PWM of coil `coil` (0 = air A, 1 = air B, 2 = iron) on `axis` (0..2). With the seed's
   /// shared per-axis PWM (ActuatorConfig::shared_axis_pwm) any coil of an axis sets all three.
   hal::PwmChannel& coil_pwm(int axis, int coil);

@@ -29,6 +29,8 @@
 #include "hal/host/can/can_backend.hpp"
 #include "hal/host/file_nvm.hpp"
 #include "host_sim/runner/bus_node.hpp"
+#include "estimation/time/calendar.hpp"
+#include "host_sim/devices/sim_board.hpp"
 #include "host_sim/runner/firmware_node.hpp"
 
 namespace {
@@ -162,6 +164,23 @@ int run(const Options& o, char** argv) {
     fw->board().magnetometer(0).set_failed(true);
     fw->board().magnetometer(1).set_failed(true);
   }
+  if (o.diag == "gyro_stuck" && fw->estimation() != nullptr) {
+    // ADCS2 sensors on (the estimator's drivers need a TLE: AAUSAT-II, seed 001 §2.1.2) and the
+    // x gyro output frozen at its present voltage: the DIAGNOSTICS gyro check fails "x stuck"
+    // (telemetry diag_gyro, docs/MODES.md), the other checks pass.
+    adcs::fw::EstimationConfig ec;
+    ec.tle_line1 = "1 32788U 08021F   09279.82913737  .00000416  00000-0  59418-4 0  4779";
+    ec.tle_line2 = "2 32788  97.9326 342.7215 0016322  34.9001 325.3249 14.81792083 77983";
+    adcs::est::CalendarDate d;
+    d.year = 2009; d.month = 10; d.day = 6; d.hour = 20; d.minute = 11;
+    ec.utc_at_t0 = adcs::est::jd_from_calendar(d).value();
+    if (!adcs::ok(fw->estimation()->configure(ec, &fw->board().adc()))) {
+      std::fprintf(stderr, "adcs_node: --diag gyro_stuck: estimation not configured\n");
+      return 1;
+    }
+    const double v = fw->board().sim_adc().source(adcs::sim::kAdcGyro)();
+    fw->board().sim_adc().connect(adcs::sim::kAdcGyro, [v]() { return v; });
+  }
   // Power-on and DIAGNOSTICS (3 s of magnetometer samples) fast-forwarded on board time
   // before the node joins the bus: the node answers from IDLE (or DETUMBLE) at once.
   for (int k = 0; k < 4000; ++k) {  // <= 20 s of board time, 5 ms passes as in the loop below
@@ -237,7 +256,7 @@ int main(int argc, char** argv) {
   cli.add_option("--rate-mdps", o.rate_mdps, "fixed angular rate for the mode machine [mdeg/s] (default: no rate)")
       ->check(CLI::Range(0, 720000));
   cli.add_option("--diag", o.diag, "DIAGNOSTICS result of this device-less node")
-      ->check(CLI::IsMember({"pass", "fail"}))->capture_default_str();
+      ->check(CLI::IsMember({"pass", "fail", "gyro_stuck"}))->capture_default_str();
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -49,6 +49,14 @@ std::size_t NodeCore::encode_telemetry(std::size_t index, std::uint64_t now_us,
     case dict::tlm::kAuthSeq: v = static_cast<std::int64_t>(auth_.last_seq() & 0xFFFFFFFFu); break;
     case dict::tlm::kBootCount: v = target_.core().persist().boot_count; break;
     case dict::tlm::kResetCause: v = target_.core().persist().last_reset_cause; break;
+    case dict::tlm::kDiagTS: v = target_.core().diag_report().t_s; break;
+    case dict::tlm::kDiagResult: v = target_.core().diag_report().result; break;
+    case dict::tlm::kDiagMag: v = target_.core().diag_report().mag; break;
+    case dict::tlm::kDiagCoilPass: v = target_.core().diag_report().coil_pass; break;
+    case dict::tlm::kDiagCoilFail: v = target_.core().diag_report().coil_fail; break;
+    case dict::tlm::kDiagGyro: v = target_.core().diag_report().gyro; break;
+    case dict::tlm::kDiagSun: v = target_.core().diag_report().sun; break;
+    case dict::tlm::kGyroFaults: v = target_.core().supervisor().gyro_failed(); break;
     default: break;
   }
   return dict::store_value(f.type, int_value(v), out);

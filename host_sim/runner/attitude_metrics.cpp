@@ -124,6 +124,12 @@ void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
   a["eclipse"] = stats(eclipse);
   j["attitude_error_deg"] = a;
   j["attitude_error_after_300s_deg"] = {{"sunlit", stats(sunlit300, false)}, {"eclipse", stats(eclipse300, false)}};
+  // The last 300 s of the run, whatever happened before (issue F: the error after an injected fault).
+  std::vector<double> last300;
+  for (const Sample& s : samples_) {
+    if (s.t > samples_.back().t - 300.0) last300.push_back(s.ang_deg);
+  }
+  j["attitude_error_last_300s_deg"] = stats(last300, false);
   const auto mx = [](const std::vector<double>& v) {
     return v.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(*std::max_element(v.begin(), v.end()));
   };
@@ -142,6 +148,7 @@ void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
   e["mag_bias_nT"] = {tm.mag_bias_B_nT.x(), tm.mag_bias_B_nT.y(), tm.mag_bias_B_nT.z()};
   e["gyro_samples"] = tm.gyro_samples;
   e["gyro_invalid"] = tm.gyro_invalid;
+  e["gyro_excluded"] = tm.gyro_excluded;  // issue F: 10 Hz samples left out after an FDI gyro fault
   j["estimation"] = e;
 }
 

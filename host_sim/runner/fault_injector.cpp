@@ -1,7 +1,11 @@
 #include "host_sim/runner/fault_injector.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
+
+#include "host_sim/devices/rng.hpp"
+#include "host_sim/devices/sim_board.hpp"
 
 namespace adcs::sim {
 namespace {
@@ -9,6 +13,7 @@ namespace {
 bool is_board_kind(const std::string& k) { return k == "reset" || k == "brownout" || k == "hang"; }
 bool is_mag_kind(const std::string& k) { return k == "mag_dropout" || k == "mag_fail" || k == "mag_stuck"; }
 bool is_coil_kind(const std::string& k) { return k == "coil_open" || k == "coil_short"; }
+bool is_gyro_kind(const std::string& k) { return k == "gyro_stuck" || k == "gyro_dead" || k == "gyro_noisy"; }
 
 /// "driver1".."driver9" or "coil.<x|y|z>.<air_a|air_b|iron>" -> coil index 0..8, -1 if neither.
 int coil_of(const std::string& t) {
@@ -27,9 +32,10 @@ FaultInjector::FaultInjector(const std::vector<Fault>& faults, const std::vector
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const Fault& f = faults[i];
     const std::string where = "faults[" + std::to_string(i) + "] (" + f.kind + "): ";
-    if (!is_board_kind(f.kind) && !is_mag_kind(f.kind) && !is_coil_kind(f.kind)) {
+    if (!is_board_kind(f.kind) && !is_mag_kind(f.kind) && !is_coil_kind(f.kind) && !is_gyro_kind(f.kind)) {
       throw std::invalid_argument(where +
-                                  "kind must be reset, brownout, hang, mag_dropout, mag_fail, mag_stuck, coil_open or coil_short");
+                                  "kind must be reset, brownout, hang, mag_dropout, mag_fail, mag_stuck, coil_open, coil_short, "
+                                  "gyro_stuck, gyro_dead or gyro_noisy");
     }
     if (!(f.t_s >= 0.0) || !(f.value >= 0.0) || !std::isfinite(f.value)) {
       throw std::invalid_argument(where + "t_s and value must be >= 0");
@@ -45,6 +51,15 @@ FaultInjector::FaultInjector(const std::vector<Fault>& faults, const std::vector
         throw std::invalid_argument(where + "target must be driver1..driver9 or coil.<x|y|z>.<air_a|air_b|iron>, got \"" +
                                     f.target + "\"");
       }
+    } else if (is_gyro_kind(f.kind)) {
+      const std::string unit = t.compare(0, 6, "adcs2.") == 0 ? t.substr(6) : t;
+      e.board = "adcs2";
+      if (unit == "gyro") e.unit = -1;
+      else if (unit == "gyro.x") e.unit = 0;
+      else if (unit == "gyro.y") e.unit = 1;
+      else if (unit == "gyro.z") e.unit = 2;
+      else throw std::invalid_argument(where + "target must be [adcs2.]gyro, gyro.x, gyro.y or gyro.z, got \"" + f.target + "\"");
+      if (f.kind == "gyro_noisy" && !(f.value > 0.0)) throw std::invalid_argument(where + "value (noise sigma, deg/s) must be > 0");
     } else if (is_mag_kind(f.kind)) {
       const std::size_t dot = t.find('.');
       const std::string unit = dot == std::string::npos ? t : t.substr(dot + 1);
@@ -85,6 +100,11 @@ void FaultInjector::apply(TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>
       pending_.erase(pending_.begin() + static_cast<std::ptrdiff_t>(i));
       continue;
     }
+    if (p.gyro_axis >= 0) {
+      nodes[p.node]->board().sim_adc().connect(static_cast<std::uint8_t>(kAdcGyro + p.gyro_axis), p.saved_source);
+      pending_.erase(pending_.begin() + static_cast<std::ptrdiff_t>(i));
+      continue;
+    }
     Hmc6343Device& m = nodes[p.node]->board().magnetometer(p.unit);
     if (p.stuck) m.model().set_params(p.saved);
     else m.set_failed(false);
@@ -119,12 +139,39 @@ void FaultInjector::start(const Entry& e, TimeUs t_us, std::vector<std::unique_p
     if (e.kind == "reset") node.reset(t_us, modes::ResetCause::External);
     else if (e.kind == "brownout") node.power_cycle(t_us, e.value > 0.0 ? e.value : 1.0);
     else if (e.kind == "hang") node.hang(t_us, e.value);
-    else {
+    else if (is_gyro_kind(e.kind)) {
+      for (int a = 0; a < 3; ++a) {
+        if (e.unit < 0 || e.unit == a) start_gyro(e, t_us, n, node, a);
+      }
+    } else {
       for (int u = 0; u < 2; ++u) {
         if (e.unit < 0 || e.unit == u) start_mag(e, t_us, n, node, u);
       }
     }
   }
+}
+
+void FaultInjector::start_gyro(const Entry& e, TimeUs t_us, std::size_t n, FirmwareNode& node, int axis) {
+  SimAdc& adc = node.board().sim_adc();
+  const auto ch = static_cast<std::uint8_t>(kAdcGyro + axis);
+  Pending p;
+  p.node = n;
+  p.gyro_axis = axis;
+  p.saved_source = adc.source(ch);
+  p.t_end_us = e.value > 0.0 && e.kind != "gyro_noisy" ? t_us + static_cast<TimeUs>(std::llround(e.value * 1e6)) : ~TimeUs{0};
+  if (e.kind == "gyro_stuck") {
+    const double v = p.saved_source ? p.saved_source() : 0.0;
+    adc.connect(ch, [v]() { return v; });
+  } else if (e.kind == "gyro_dead") {
+    adc.connect(ch, SimAdc::Source{});  // unconnected: every read fails
+  } else {
+    // White noise of σ [°/s] on top of the healthy output (15 mV/(°/s), GyroParams).
+    const double sigma_V = e.value * node.board().gyro().params().sensitivity_V_per_deg_s;
+    auto rng = std::make_shared<Rng>(derive_seed(0x6779726FULL, static_cast<std::uint64_t>(axis)));
+    SimAdc::Source src = p.saved_source;
+    adc.connect(ch, [src, sigma_V, rng]() { return (src ? src() : 0.0) + sigma_V * rng->gauss(); });
+  }
+  pending_.push_back(p);
 }
 
 void FaultInjector::start_mag(const Entry& e, TimeUs t_us, std::size_t n, FirmwareNode& node, int unit) {

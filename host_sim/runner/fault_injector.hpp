@@ -12,6 +12,11 @@
 //                 "coil.x|y|z.air_a|air_b|iron"
 //   coil_short    same                         [s], 0: rest short across the winding (no field;
 //                                                            the driver current flows, CoilState)
+//   gyro_stuck    "[adcs2.]gyro.x|y|z|gyro"     [s], 0: rest output voltage frozen at its present value
+//                                                            (the ADC still adds its 1-count noise)
+//   gyro_dead     same                         [s], 0: rest ADC channel read fails (bus / dead sensor)
+//   gyro_noisy    same                         noise σ [°/s] added white noise for the rest of the run
+// Gyro faults hit ADCS2 (the only board with gyros, sim_board.hpp kAdcGyro); "gyro" = all axes.
 // "mag" means both units; without "board." the fault hits that unit on every board. The coils
 // are shared by both boards: a coil fault is injected once whatever the boards.
 #pragma once
@@ -51,10 +56,13 @@ class FaultInjector {
     int unit = 0;
     bool stuck = false;
     int coil = -1;       // >= 0: end of a coil fault
+    int gyro_axis = -1;  // >= 0: end of a gyro fault (restore the saved ADC source)
+    SimAdc::Source saved_source{};
     MagnetometerParams saved{};
   };
   void start(const Entry& e, TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>>& nodes);
   void start_coil(const Entry& e, TimeUs t_us, std::vector<std::unique_ptr<FirmwareNode>>& nodes);
+  void start_gyro(const Entry& e, TimeUs t_us, std::size_t n, FirmwareNode& node, int axis);
   void start_mag(const Entry& e, TimeUs t_us, std::size_t n, FirmwareNode& node, int unit);
 
   std::vector<Entry> entries_;

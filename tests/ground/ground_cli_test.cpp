@@ -280,3 +280,38 @@ INSTANTIATE_TEST_SUITE_P(CspVersions, GroundCli, ::testing::Values(1, 2),
                          [](const auto& p) { return "v" + std::to_string(p.param); });
 
 }  // namespace
+
+// Issue F deliverable 4: the DIAGNOSTICS result table in telemetry. adcs_node --diag gyro_stuck
+// runs the ADCS2 sensor checks with the x gyro output frozen: the decoded telemetry shows the
+// failed check (diag_gyro bit 9 "x stuck", check ran), the verdict "recovered", the latched
+// axis in gyro_faults, a magnetometer and coil table without faults, and the verdict time.
+TEST(GroundCliDiag, FailedGyroCheckShowsInTheDecodedTelemetry) {
+  int lock_fd = -1;
+  const int port = adcs::test::ground::claim_port(lock_fd);
+  ASSERT_GT(port, 0) << "no free test bus";
+  pid_t pid = -1;
+  const std::string got = adcs::test::ground::spawn(
+      {ADCS_NODE_BIN, "--board", "adcs2", "--bus", "udp:" + std::to_string(port), "--diag", "gyro_stuck"}, pid);
+  ASSERT_GT(pid, 0);
+  EXPECT_NE(got.find("adcs_node: ready board=adcs2"), std::string::npos) << got;
+  const std::string bus = "--bus udp:" + std::to_string(port);
+  const Out j = run(bus + " --json watch adcs2 --count 1");
+  const Out t = run(bus + " watch adcs2 --count 1");
+  ::kill(pid, SIGTERM);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  ::close(lock_fd);
+  ASSERT_EQ(j.rc, 0) << j.out;
+  const nlohmann::json v = j.json();
+  EXPECT_EQ(v["diag_gyro"], 0x8000 | (1 << 9)) << v.dump();
+  EXPECT_EQ(v["diag_gyro_text"], "x stuck");
+  EXPECT_EQ(v["diag_result"], 2);
+  EXPECT_EQ(v["diag_result_name"], "recovered");
+  EXPECT_EQ(v["gyro_faults"], 1);
+  EXPECT_EQ(v["diag_mag"], 0);
+  EXPECT_EQ(v["diag_coil_fail"], 0);
+  EXPECT_EQ(v["diag_sun"].get<std::uint32_t>() & 0x8000000FU, 0x80000000U) << "sun check ran, boards answer";
+  EXPECT_GE(v["diag_t_s"].get<int>(), 3);
+  EXPECT_NE(t.out.find("0x8200 (x stuck)"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("2 (recovered)"), std::string::npos) << t.out;
+}

@@ -28,6 +28,7 @@ using adcs::sim::Scenario;
 using Json = nlohmann::ordered_json;
 
 const std::string kBoot = std::string(ADCS_SOURCE_DIR) + "/host_sim/scenarios/boot.toml";
+const std::string kEst = std::string(ADCS_SOURCE_DIR) + "/host_sim/scenarios/estimation.toml";
 constexpr double kDetect_s = 30.0;  // [s] detection bound asserted (3 trials per driver, 1 probe/s)
 
 using adcs::test::fault;
@@ -137,4 +138,50 @@ TEST(SimFdi, OpenAndShortedCoilsAreDetectedSwitchedAndDetumblingEnds) {
   adcs::test::report("F.sim.coil_open_detection", t1 - t_open, "s", "<= 30 s", t1 - t_open <= kDetect_s);
   adcs::test::report("F.sim.coil_short_detection", t2 - t_short, "s", "<= 30 s", t2 - t_short <= kDetect_s);
   adcs::test::report("F.sim.detumble_with_coil_faults", t_det, "s", "below 0.3 deg/s", true);
+}
+
+// ADCS2 gyro FDI (issue F deliverable 5) on estimation.toml (seed Table 6.2 errors, 0.02 rad/s,
+// estimator running): the x gyro output freezes (gyro_stuck), dies (gyro_dead) or gets 2 °/s of
+// noise (gyro_noisy, 10× the datasheet) at 400 s, after the filter has converged. The FDI
+// latches that axis (GyroFault event), the estimator leaves the gyro out (UKF on its dynamics
+// model: estimation.gyro_excluded grows) and the attitude estimate stays valid and within 5°
+// (convergence_time_s stays before the fault: the error never reached 5° again; the error of
+// the last 300 s stays below 5°). 1000 s each; CI runs gyro_stuck, ADCS_VERIFY=1 all three.
+TEST(SimFdi, GyroFaultsAreDetectedAndTheEstimateStaysValid) {
+  const double t_fault = 400.0, t_end = 1000.0;
+  struct Case { const char* kind; double value; int detail; double bound_s; };
+  const Case cases[] = {{"gyro_stuck", 0.0, 2, 2.5}, {"gyro_dead", 0.0, 1, 1.5}, {"gyro_noisy", 2.0, 3, 6.5}};
+  for (const Case& c : cases) {
+    if (!adcs::test::full_size() && std::string(c.kind) != "gyro_stuck") continue;  // CI: one of three (20 s)
+    Scenario sc = adcs::sim::load_scenario(kEst);
+    sc.duration_s = t_end;
+    sc.faults.push_back(fault(t_fault, c.kind, "gyro.x", c.value));
+    const Json j = run(sc);
+    const Json& ev = j["run"]["firmware"]["adcs2"]["fdi_events"];
+    for (const auto& e : ev) {
+      if (e[1] == 1) {
+        EXPECT_GE(e[0].get<double>(), t_fault) << "false gyro alarm: " << e.dump();
+      }
+    }
+    int detail = -1;
+    const double t = first_event(ev, 1, 0, t_fault, &detail);  // GyroFault, axis x
+    ASSERT_GE(t, 0.0) << c.kind << " " << ev.dump();
+    EXPECT_EQ(detail, c.detail) << c.kind << " (modes::SensorFault)";
+    EXPECT_LE(t - t_fault, c.bound_s) << c.kind;
+    const Json& e = j["estimation"];
+    EXPECT_GT(e["gyro_excluded"].get<double>(), 0.95 * 10.0 * (t_end - t)) << c.kind << " " << e.dump();
+    const double t_conv = j["convergence_time_s"].is_number() ? j["convergence_time_s"].get<double>() : 1e9;
+    EXPECT_LT(t_conv, t_fault) << c.kind << ": the error reached 5 deg after the fault";
+    EXPECT_EQ(e["state"], 3) << c.kind << " (EstState::Running: estimate valid at the end)";
+    const Json& last = j["attitude_error_last_300s_deg"];  // 300..600 s after the fault
+    const double amax = last["max"].is_number() ? last["max"].get<double>() : 99.0;
+    const double a95 = last["p95"].is_number() ? last["p95"].get<double>() : 99.0;
+    EXPECT_LT(amax, 5.0) << c.kind;
+    std::printf("%s: detected %.1f s after the injection; attitude error 300-600 s after it p95 %.2f max %.2f deg, "
+                "valid fraction %.3f, %d gyro samples excluded\n",
+                c.kind, t - t_fault, a95, amax, e["valid_fraction"].get<double>(), e["gyro_excluded"].get<int>());
+    adcs::test::report((std::string("F.sim.") + c.kind + "_detection").c_str(), t - t_fault, "s", "latched, gyro left out", t - t_fault <= c.bound_s);
+    adcs::test::report((std::string("F.sim.") + c.kind + "_attitude_error_max").c_str(), amax, "deg", "< 5 deg 300-600 s after the fault",
+                       t_conv < t_fault && amax < 5.0);
+  }
 }

@@ -2,3 +2,5 @@ adcs_unit_test(firmware_test SOURCES firmware_test.cpp
   LIBS adcs_fw_adcs1 adcs_fw_adcs2 adcs_fw_selftest_float)
 # The board mode core (issue F) with synthetic samples.
 adcs_unit_test(mode_core_test SOURCES mode_core_test.cpp LIBS adcs_fw_common)
+# ADCS2 DIAGNOSTICS gyro and sun-panel checks (issue F deliverable 4).
+adcs_unit_test(sensor_diag_test SOURCES sensor_diag_test.cpp LIBS adcs_fw_adcs2)

@@ -167,6 +167,35 @@ TEST(ModeCore, OneDeadUnitIsRecoveredAndDroppedFromTheVote) {
   EXPECT_EQ(r.core->mode(), Mode::Detumble);                  // detumbling continues
 }
 
+// ADCS2: the sensor checks' result (SensorDiag -> sensor_diag) goes into the verdict (Recovered),
+// the result table (diag_report, telemetry diag_*) and the supervisor (gyro axis latched).
+TEST(ModeCore, Adcs2SensorDiagnosticsResultIsTabledAndLatchesTheGyro) {
+  Rig r;
+  r.board = adcs::modes::Board::Adcs2;
+  r.boot(adcs::modes::ResetCause::PowerOn, StartMode::Boot);
+  EXPECT_EQ(r.core->diag_report().result, 0);
+  for (int k = 0; k < 10; ++k) r.period();
+  adcs::fw::SensorDiagResult s{};
+  s.gyro = adcs::fw::kDiagGyroRan | (1U << 9);  // x stuck
+  s.sun = adcs::fw::kDiagSunRan;
+  s.gyro_fault[0] = adcs::modes::SensorFault::Stuck;
+  r.core->sensor_diag(s);
+  const double idle_s = r.run_until(Mode::Idle, 30.0);
+  EXPECT_NEAR(idle_s, 3.0, 0.11);
+  const adcs::fw::DiagReport& d = r.core->diag_report();
+  EXPECT_EQ(d.result, static_cast<std::uint8_t>(adcs::modes::DiagResult::Recovered));
+  EXPECT_EQ(d.t_s, 3U);
+  EXPECT_EQ(d.mag, 0);
+  EXPECT_EQ(d.gyro, adcs::fw::kDiagGyroRan | (1U << 9));
+  EXPECT_EQ(d.sun, adcs::fw::kDiagSunRan);
+  EXPECT_EQ(r.core->supervisor().gyro_failed(), 0x1);
+  EXPECT_EQ(r.core->supervisor().faults() & adcs::modes::kFaultNoPointingSensors, adcs::modes::kFaultNoPointingSensors);
+  EXPECT_FALSE(r.core->machine().actuators_prohibited());  // the magnetometers and coils work
+  // Outside DIAGNOSTICS a result is ignored.
+  r.core->sensor_diag(adcs::fw::SensorDiagResult{});
+  EXPECT_EQ(r.core->diag_report().gyro, adcs::fw::kDiagGyroRan | (1U << 9));
+}
+
 TEST(ModeCore, ThreeShortBootsHoldIdleWithActuatorsOff) {
   Rig r;
   r.boot(adcs::modes::ResetCause::PowerOn);
