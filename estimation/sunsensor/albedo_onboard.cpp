@@ -25,12 +25,12 @@ float predict_albedo(const AlbedoConfig& cfg, const Vec3f& r_N_km, const Vec3f& 
   const Vec3f y = z.cross(x);
   // Cells are equal steps of nadir angle η (0..η0, η0 = asin(R/r) the Earth's apparent
   // radius) and azimuth seen from the spacecraft: Eq. 4.5 is E_c = L_c ΔΩ_c with the
-  // Lambertian radiance L_c = ρ E_sun (ŝ·n̂_c)/π and the cell's solid angle ΔΩ_c =
+  // Lambertian radiance L_c = ρ_c E_sun (ŝ·n̂_c)/π and the cell's solid angle ΔΩ_c =
   // A_c (r̂_sat·n̂_c)/|r_sat|², which varies smoothly on this grid (midpoint rule).
   const float eta0 = std::asin(re / r);
   const float deta = eta0 / static_cast<float>(rings);
   const float dphi = 2.0f * math::kPi<float> / static_cast<float>(sectors);
-  const float k0 = cfg.reflectivity * cfg.e_sun_W_m2 / math::kPi<float>;
+  const float k0 = cfg.e_sun_W_m2 / math::kPi<float>;
   float total = 0.0f;
   for (int a = 0; a < rings; ++a) {
     const float e_lo = deta * static_cast<float>(a);
@@ -45,7 +45,9 @@ float predict_albedo(const AlbedoConfig& cfg, const Vec3f& r_N_km, const Vec3f& 
       const Vec3f nc = (r_N_km + range * g) / re;  // cell normal
       const float cs = nc.dot(sHat_N);
       if (cs <= 0.0f) continue;  // night side of the cap
-      const float e_c = k0 * cs * d_omega;  // seed 001 Eq. 4.5 [W/m^2]
+      const float sz = nc.z();  // sin(latitude) of the cell
+      const float rho = cfg.zonal ? cfg.zonal_a0 + cfg.zonal_a2 * (1.5f * sz * sz - 0.5f) : cfg.reflectivity;
+      const float e_c = rho * k0 * cs * d_omega;  // seed 001 Eq. 4.5 [W/m^2]
       total += e_c;
       for (int k = 0; k < n; ++k) {
         const float p = n_N[k].dot(g);

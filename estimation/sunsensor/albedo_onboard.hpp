@@ -5,8 +5,8 @@
 // spacecraft and adds E_c max(0, n̂_ss·ĝ_c)/E_cal to the normalised current of a sensor with
 // normal n̂_ss (ĝ_c: spacecraft → cell). Onboard reduction (ours): the 180 × 288 global
 // grid of the seed becomes a polar grid on the visible Earth disc only, rings of equal
-// nadir angle × sectors as seen from the spacecraft (default 4 × 8 = 32 cells), with ONE
-// reflectivity ρ for the whole Earth. The
+// nadir angle × sectors as seen from the spacecraft (default 4 × 8 = 32 cells), with a zonal
+// reflectivity ρ(latitude) (AlbedoConfig::zonal, default) or one ρ for the whole Earth. The
 // sensor normals are rotated into N with the current attitude estimate q_BN.
 // Compensation: c_f ← c_f − albedo_f, then the sun-vector algorithm; "iterate once": the
 // attitude estimate is turned by the smallest rotation that takes its predicted Sun onto the
@@ -22,7 +22,14 @@ constexpr int kAlbedoMaxSectors = 16;
 constexpr int kAlbedoMaxSensors = 12;
 
 struct AlbedoConfig {
-  float reflectivity = 0.3f;         //!< [-] uniform ρ (annual global mean ≈ 0.3)
+  float reflectivity = 0.3f;         //!< [-] uniform ρ (annual global mean ≈ 0.3), used when !zonal
+  //! Zonal reflectivity (session 4): ρ(φ) = zonal_a0 + zonal_a2 P2(sin φ) per cell, the annual
+  //! mean of ECSS-E-ST-10-04C Annex F Eq. (F-1) (Knocke, Ries & Tapley 1988: a0 0.34, a2 0.29;
+  //! 0.195 at the equator, 0.63 at the poles), sin φ = ẑ_N·n̂_c (the z axis of N is the
+  //! Earth's axis of date). No seasonal term, no longitude: the truth keeps those.
+  bool zonal = true;
+  float zonal_a0 = 0.34f;            //!< [-]
+  float zonal_a2 = 0.29f;            //!< [-]
   float e_sun_W_m2 = 1361.0f;        //!< [W/m^2] solar irradiance
   float e_cal_W_m2 = 1361.0f;        //!< [W/m^2] calibration irradiance of the sensors
   float earth_radius_km = 6371.0f;   //!< [km] spherical Earth

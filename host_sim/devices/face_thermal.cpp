@@ -23,14 +23,19 @@ void FaceThermal::update(const DeviceTruth& truth) {
   if (dt_total <= 0.0) return;
   constexpr double kSigma = 5.670374419e-8;  // [W/m^2/K^4] Stefan–Boltzmann (CODATA 2018)
   constexpr double kT0 = 4.0;                // [K] deep space (seed 000 §3.9)
-  const double alb = truth.albedo_B.norm();
-  const math::Vec3d alb_hat = alb > 0.0 ? math::Vec3d(truth.albedo_B / alb) : math::Vec3d::Zero();
+  // Per-cell albedo (DeviceTruth::albedo_cells): the six face sums are refreshed at most
+  // every albedo_refresh_s (time constant C/G = 150 s); the single-direction model every call.
+  if (!truth.albedo_cells || truth.albedo_cells != alb_cells_ || truth.t_s - alb_t_s_ >= p_.albedo_refresh_s) {
+    for (int f = 0; f < kFaces; ++f) alb_W_m2_[static_cast<std::size_t>(f)] = albedo_on(truth, face_normal(f));
+    alb_cells_ = truth.albedo_cells;
+    alb_t_s_ = truth.t_s;
+  }
   std::array<double, kFaces> q_in{};
   for (int f = 0; f < kFaces; ++f) {
     const math::Vec3d n = face_normal(f);
     const double sun = truth.sun_irradiance * std::max(0.0, n.dot(truth.sHat_B));
-    q_in[static_cast<std::size_t>(f)] = p_.absorptivity * p_.area_m2 *
-                                        (sun + alb * std::max(0.0, n.dot(alb_hat)) + p_.earth_ir_W_m2);
+    q_in[static_cast<std::size_t>(f)] =
+        p_.absorptivity * p_.area_m2 * (sun + alb_W_m2_[static_cast<std::size_t>(f)] + p_.earth_ir_W_m2);
   }
   while (dt_total > 0.0) {
     const double h = std::min(dt_total, p_.max_step_s);

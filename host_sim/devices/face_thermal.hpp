@@ -1,5 +1,5 @@
 // First-order thermal model of the six outer faces (a reduced form of seed 000 §3.9): each face
-// is one node, C dT/dt = α A (E_sun cos⁺θ + |E_alb| cos⁺θ_alb + q_IR) − ε A σ (T⁴ − T0⁴)
+// is one node, C dT/dt = α A (E_sun cos⁺θ + E_alb,f + q_IR) − ε A σ (T⁴ − T0⁴)
 //                        + G (T_int − T), with the interior held at T_int.
 // Integrated with explicit sub-steps of at most max_step_s. Face order +x, −x, +y, −y, +z, −z.
 #pragma once
@@ -25,6 +25,7 @@ struct FaceThermalParams {
   double earth_ir_W_m2 = 0.0;     //!< [W/m^2] Earth IR flux absorbed by every face (0: off)
   double initial_K = 293.15;      //!< [K]
   double max_step_s = 5.0;        //!< [s] explicit sub-step
+  double albedo_refresh_s = 1.0;  //!< [s] per-cell albedo: face sums refreshed at most this often
 };
 
 class FaceThermal {
@@ -41,6 +42,9 @@ class FaceThermal {
   std::array<double, kFaces> t_K_{};
   double t_s_ = 0.0;
   bool started_ = false;
+  std::array<double, kFaces> alb_W_m2_{};                //!< [W/m^2] albedo on each face
+  std::shared_ptr<const AlbedoCells> alb_cells_;         //!< cells alb_W_m2_ was summed from
+  double alb_t_s_ = -1e300;                               //!< [s] time of that sum
 };
 
 }  // namespace adcs::sim

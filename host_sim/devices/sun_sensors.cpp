@@ -23,7 +23,7 @@ int tilted_cell_face(int k) {
 double sensor_current(const CurrentSensorParams& p, const Vec3d& n, const DeviceTruth& truth, double t_C) {
   const double c_sun = n.dot(truth.sHat_B);
   const double direct = c_sun >= std::cos(p.cutoff_rad) ? truth.sun_irradiance * c_sun : 0.0;
-  const double alb = std::max(0.0, n.dot(truth.albedo_B));  // = |E_alb| cos⁺α_alb
+  const double alb = albedo_on(truth, n);  // Σ_c E_c cos⁺α_c (one term: the "face" model)
   const double i = p.i_max_A * (direct + alb) / p.e_cal_W_m2;
   return i * (1.0 + p.di_dT_A_K / p.i_max_A * (t_C - p.t_ref_C)) + p.i_dark_A;
 }
@@ -63,7 +63,7 @@ double SunSensors::cell_current_A(int k) {
 PanelReading SunSensors::panel(int face) {
   const Vec3d n = face_normal(face);
   const double c = std::max(0.0, n.dot(truth_.sHat_B));
-  const double e = (truth_.sun_irradiance * c + std::max(0.0, n.dot(truth_.albedo_B))) / p_.panel.e_cal_W_m2;
+  const double e = (truth_.sun_irradiance * c + albedo_on(truth_, n)) / p_.panel.e_cal_W_m2;
   PanelReading r = panel_operating_point(p_.panel, e, thermal_.temperature_C(face));
   if (r.voltage_V > 0.0) r.voltage_V += p_.panel.sigma_V * rng_.gauss();
   if (r.current_A > 0.0) r.current_A += p_.panel.sigma_A * rng_.gauss();

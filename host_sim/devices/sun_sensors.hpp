@@ -3,9 +3,11 @@
 //  * twelve tilted coarse-sun-sensor solar cells (seed 000 §5.4: normals n1..n12, i = 11°,
 //    Table 7: I_sc 121.4 mA at 0°),
 //  * one solar panel per face (seed 002 §2 Eq. 1–2 sun-angle effect, seed 000 §2.2 I–V).
-// Current model (seed 000 §3.8, seed 001 Eq. 4.6 with the albedo as one directional source):
-//   I = I_max [E_sun cos α·1(α ≤ 85°) + |E_alb| cos⁺α_alb] / E_cal · (1 + k (T − T_ref))
+// Current model (seed 000 §3.8, seed 001 Eq. 4.6):
+//   I = I_max [E_sun cos α·1(α ≤ 85°) + Σ_c E_c cos⁺α_c] / E_cal · (1 + k (T − T_ref))
 //       + I_dark + N(0, σ)
+// the albedo sum over the truth's Earth cells (albedo_on(): "grid" truth), or one term
+// |E_alb| cos⁺α_alb ("face" truth, DeviceTruth::albedo_B)
 // where E_sun = DeviceTruth::sun_irradiance (already 0 in umbra) and k = (dI/dT)/I_max.
 #pragma once
 #include <array>

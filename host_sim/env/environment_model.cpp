@@ -40,6 +40,9 @@ double decimal_year(const est::JulianDate& jd_utc) {
 EnvironmentModel::EnvironmentModel(const EnvConfig& config)
     : cfg_(config),
       albedo_(config.albedo_lat_cells, config.albedo_lon_cells, config.albedo_reflectivity) {
+  if (cfg_.albedo_model == AlbedoKind::kGrid && cfg_.albedo_period_s > 0.0) {
+    grid_ = std::make_unique<GridAlbedoModel>(cfg_.albedo_rings, cfg_.albedo_sectors, cfg_.reflectivity);
+  }
   const est::Tle tle = parse_tle_or_throw(cfg_.tle_line1, cfg_.tle_line2);
   const est::JulianDate epoch{tle.epoch_jd_day, tle.epoch_jd_fraction};
   if (cfg_.start_utc.empty()) {
@@ -88,7 +91,16 @@ void EnvironmentModel::refresh_sun(double t_s) {
   s_.sun_irradiance = 1361.0 * s_.env.illumination / (au * au);
   if (cfg_.albedo_period_s > 0.0 && t_s >= next_albedo_s_) {
     next_albedo_s_ = t_s + cfg_.albedo_period_s;
-    s_.albedo_N = albedo_.evaluate(s_.env.r_N, sv.sHat).irradiance_E;  // uniform ρ: frame-free
+    if (grid_) {
+      const est::JulianDate jd = add_seconds(start_jd_utc_, t_s);
+      const math::Mat3d dcm_EN = est::dcm_EN(s_.gmst);
+      AlbedoResult sum;
+      s_.albedo_cells = grid_->evaluate(dcm_EN * s_.env.r_N, dcm_EN * sv.sHat, dcm_EN.transpose(),
+                                        1361.0 / (au * au), ReflectivityMap::season_cos(jd.day + jd.frac), &sum);
+      s_.albedo_N = sum.irradiance_E;  // already in N
+    } else {
+      s_.albedo_N = albedo_.evaluate(s_.env.r_N, sv.sHat).irradiance_E;  // uniform ρ: frame-free
+    }
   }
 }
 

@@ -71,6 +71,8 @@ Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Sce
   c.tai_minus_utc_s = leap.ok() ? leap.value() : 37;
   c.magnet_B = sc.spacecraft.fixed_dipole_B().cast<float>();  // magnet + residual dipole (measured before flight)
   c.inertia_B = sc.spacecraft.inertia_B.cast<float>();  // nominal (the truth has inertia_error)
+  c.albedo_compensation = sc.albedo_compensation != "off";
+  c.albedo.zonal = sc.albedo_compensation == "zonal";
   return task.configure(c, &board.adc());
 }
 

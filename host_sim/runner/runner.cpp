@@ -15,6 +15,7 @@
 
 #include "can_protocol/dictionary/dictionary_gen.hpp"
 #include "ground/key_file.hpp"
+#include "host_sim/devices/rng.hpp"
 #include "host_sim/env/environment_model.hpp"
 #include "host_sim/runner/bus_node.hpp"
 #include "host_sim/runner/csv_log.hpp"
@@ -68,6 +69,8 @@ DeviceTruth device_truth(double t, const math::Vec3d& b_B, const RigidBodyState&
   d.illumination = es.env.illumination;
   d.albedo_B = dcm_BN * es.albedo_N;
   d.sun_irradiance = es.sun_irradiance;
+  d.albedo_cells = es.albedo_cells;
+  d.dcm_BN = dcm_BN;
   return d;
 }
 
@@ -224,7 +227,9 @@ void write_json(const std::string& path, const nlohmann::ordered_json& j) {
 nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_s();
-  EnvironmentModel envm(sc.env);
+  EnvConfig env_cfg = sc.env;
+  env_cfg.reflectivity.seed = derive_seed(sc.seed, 0xA1BED0);  // albedo map drawn from the scenario seed
+  EnvironmentModel envm(env_cfg);
   SpacecraftConfig truth_cfg = sc.spacecraft;
   truth_cfg.inertia_B = truth_inertia(sc);
   const Inertia inertia(truth_cfg.inertia_B);

@@ -60,6 +60,22 @@ void read_environment(TomlReader& r, Scenario& s) {
   EnvConfig& e = s.env;
   e.sun_period_s = r.positive("environment.sun_period_s", e.sun_period_s);
   e.albedo_period_s = r.number("environment.albedo_period_s", e.albedo_period_s);
+  const std::string alb = r.string("environment.albedo", "grid");
+  if (alb == "grid") e.albedo_model = AlbedoKind::kGrid;
+  else if (alb == "face") e.albedo_model = AlbedoKind::kFace;
+  else r.fail("environment.albedo", "expected \"grid\" or \"face\"");
+  const std::vector<double> cap = r.numbers("environment.albedo_cap_grid", 2, {24, 48});
+  e.albedo_rings = static_cast<int>(cap[0]);
+  e.albedo_sectors = static_cast<int>(cap[1]);
+  if (e.albedo_rings < 1 || e.albedo_sectors < 3) r.fail("environment.albedo_cap_grid", "needs >= [1, 3] cells");
+  ReflectivityConfig& rc = e.reflectivity;
+  rc.variation = r.number("environment.albedo_variation", rc.variation);
+  if (!(rc.variation >= 0 && rc.variation <= 0.5)) r.fail("environment.albedo_variation", "must be in [0, 0.5]");
+  rc.patches = static_cast<int>(r.integer("environment.albedo_patches", rc.patches));
+  if (rc.patches < 0 || rc.patches > 1000) r.fail("environment.albedo_patches", "must be in [0, 1000]");
+  rc.patch_radius_deg = r.positive("environment.albedo_patch_radius_deg", rc.patch_radius_deg);
+  rc.uniform = r.number("environment.albedo_uniform", rc.uniform);
+  if (rc.uniform > 1.0) r.fail("environment.albedo_uniform", "must be <= 1 (< 0: the map)");
   const std::vector<double> g = r.numbers("environment.albedo_grid", 2, {36, 72});
   e.albedo_lat_cells = static_cast<int>(g[0]);
   e.albedo_lon_cells = static_cast<int>(g[1]);
@@ -136,6 +152,9 @@ void read_devices(TomlReader& r, Scenario& s) {
   else if (ctrl == "seed") s.bdot_preset = BdotPreset::kSeed;
   else r.fail("firmware.bdot", "expected \"designed\" or \"seed\"");
   s.bdot_wc_rad_s = r.number("firmware.bdot_wc_rad_s", 0.0);
+  s.albedo_compensation = r.string("firmware.albedo_compensation", s.albedo_compensation);
+  if (s.albedo_compensation != "zonal" && s.albedo_compensation != "uniform" && s.albedo_compensation != "off")
+    r.fail("firmware.albedo_compensation", "expected \"zonal\", \"uniform\" or \"off\"");
   if (!(s.bdot_wc_rad_s >= 0.0 && s.bdot_wc_rad_s <= 20000.0))
     r.fail("firmware.bdot_wc_rad_s", "must be in [0, 20000] rad/s (0: the preset's w_c)");
   s.detumble.threshold_deg_s = r.positive("detumble.threshold_deg_s", s.detumble.threshold_deg_s);

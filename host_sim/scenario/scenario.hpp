@@ -92,6 +92,7 @@ struct Scenario {
   std::string start_mode = "detumble";  //!< firmware.start_mode: "detumble" (bench) | "boot" (cold boot, issue F)
   BdotPreset bdot_preset = BdotPreset::kDesigned;
   double bdot_wc_rad_s = 0.0;     //!< [rad/s] > 0 overrides the preset's SVF cutoff w_c
+  std::string albedo_compensation = "zonal";  //!< firmware.albedo_compensation: ADCS2 onboard albedo "zonal" | "uniform" (ρ 0.3) | "off"
   DetumbleScoring detumble;
   double adcs1_board_mW = 57.0;   //!< [mW] ADCS1 electronics, seed 001 Table H.9 "Standby"
   double adcs2_board_mW = 395.0;  //!< [mW] ADCS2 electronics, seed 001 Table H.9 "Standby"

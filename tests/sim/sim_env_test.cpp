@@ -1,10 +1,12 @@
 // Environment of the simulator (host_sim/env): albedo grid vs an independent quadrature of
-// seed 001 Eq. (4.5) for uniform ρ, J2 orbit vs SGP4, field/Sun/eclipse sanity on the
+// seed 001 Eq. (4.5) for uniform ρ, the cap grid (GridAlbedoModel) vs a closed form and the
+// global grid, the seeded reflectivity map, J2 orbit vs SGP4, field/Sun/eclipse sanity on the
 // AAUSAT-II orbit.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "host_sim/devices/device_truth.hpp"
 #include "host_sim/env/albedo.hpp"
 #include "host_sim/env/environment_model.hpp"
 #include "host_sim/env/orbit.hpp"
@@ -56,6 +58,100 @@ TEST(SimEnv, AlbedoMatchesQuadratureAboveTheSubsolarPoint) {
   std::printf("albedo above sub-solar point at 630 km: sum quadrature %.3f, 1x1.25 deg %.3f, 5x5 deg %.3f W/m^2; "
               "vector quadrature %.3f, grids %.3f, %.3f\n",
               ref, f.total, c.total, ref_nadir, f.irradiance_E.norm(), c.irradiance_E.norm());
+}
+
+/// Closed form of Eq. (4.5) for a nadir-facing plate above the sub-solar point, uniform ρ
+/// (derived for this test): with u = cos γ (γ the Earth central angle of a cell), x = R/r,
+/// E = 2 ρ E_s R² ∫_x^1 u (r u − R)(r − R u) / d⁴ du, d² = r² + R² − 2 r R u, which gives
+///   E = ρ E_s [4x⁴ + 2x³ + 2x − (1 − x²)² ln((1 + x)/(1 − x))] / (8x)
+/// (sympy, and a scipy quadrature to 1e-14). Limits: ρ E_s for x → 1 (a lit plane filling the
+/// lower half-space) and (2/3) ρ E_s x² for x → 0 (a Lambert sphere at zero phase angle, far
+/// field; the uniform-radiance sphere would give the view factor x² instead).
+double nadir_plate_closed_form(double r, double rho, double e_s) {
+  const double x = kR / r;
+  return rho * e_s * (4 * x * x * x * x + 2 * x * x * x + 2 * x - (1 - x * x) * (1 - x * x) * std::log((1 + x) / (1 - x))) /
+         (8 * x);
+}
+
+TEST(SimEnv, GridAlbedoMatchesTheClosedFormAboveTheSubsolarPoint) {
+  adcs::sim::ReflectivityConfig uni;
+  uni.uniform = 0.3;
+  const adcs::sim::GridAlbedoModel grid(24, 48, uni, kR), fine(96, 192, uni, kR);
+  adcs::sim::DeviceTruth t;  // dcm_BN = I: body = N = E here
+  for (double h_km : {400.0, 630.0, 1000.0}) {
+    const double r = kR + h_km * 1e3;
+    const Vec3d s = Vec3d(0.3, 0.5, 0.2).normalized();  // sub-solar = sub-satellite point
+    const double ref = nadir_plate_closed_form(r, 0.3, 1361.0);
+    adcs::sim::AlbedoResult sum;
+    t.albedo_cells = grid.evaluate(r * s, s, adcs::math::Mat3d::Identity(), 1361.0, 0.0, &sum);
+    const double e_grid = adcs::sim::albedo_on(t, -s);
+    t.albedo_cells = fine.evaluate(r * s, s, adcs::math::Mat3d::Identity(), 1361.0, 0.0);
+    const double e_fine = adcs::sim::albedo_on(t, -s);
+    std::printf("nadir plate above the sub-solar point at %4.0f km: closed form %.3f, grid 24x48 %.3f (%+.2e), "
+                "96x192 %.3f (%+.2e) W/m^2; total %.3f vs quadrature %.3f\n",
+                h_km, ref, e_grid, e_grid / ref - 1, e_fine, e_fine / ref - 1, sum.total,
+                subsolar_albedo(r, 0.3, 1361.0));
+    // midpoint rule: measured +5.1e-3 / +3.4e-3 / +2.3e-3 (1152 cells) and +3.1e-4 / +2.1e-4 /
+    // +1.4e-4 (4× finer: 16× smaller, second order) at 400 / 630 / 1000 km
+    EXPECT_NEAR(e_grid, ref, 6e-3 * ref);
+    EXPECT_NEAR(e_fine, ref, 4e-4 * ref);
+    EXPECT_LT(std::fabs(e_fine - ref), std::fabs(e_grid - ref) / 8.0);
+    EXPECT_NEAR(sum.total, subsolar_albedo(r, 0.3, 1361.0), 6e-3 * sum.total);
+    EXPECT_EQ(sum.cells, 24 * 48);          // the whole visible cap is lit
+  }
+}
+
+// Off the symmetric case: Sun 60° from the sub-satellite zenith (terminator crosses the cap),
+// uniform ρ, grid total against the global 1° × 1.25° AlbedoModel (itself 2e-5 from the
+// quadrature above); per-face sums against the same global grid's cells taken one by one.
+TEST(SimEnv, GridAlbedoAgreesWithTheGlobalGridAtAnObliqueSun) {
+  adcs::sim::ReflectivityConfig uni;
+  uni.uniform = 0.3;
+  const adcs::sim::GridAlbedoModel grid(24, 48, uni, kR);
+  const adcs::sim::AlbedoModel global(180, 288, 0.3, 1361.0, kR);
+  const double r = kR + 630e3;
+  const Vec3d z = Vec3d(0.1, -0.7, 0.4).normalized();
+  const Vec3d e1 = z.cross(Vec3d::UnitZ()).normalized();
+  for (double sza_deg : {30.0, 60.0, 80.0}) {
+    const double a = sza_deg * M_PI / 180.0;
+    const Vec3d s = std::cos(a) * z + std::sin(a) * e1;
+    adcs::sim::AlbedoResult sum;
+    (void)grid.evaluate(r * z, s, adcs::math::Mat3d::Identity(), 1361.0, 0.0, &sum);
+    const double ref = global.evaluate(r * z, s).total;
+    std::printf("Sun %2.0f deg from zenith: cap grid total %.3f (%d lit cells), global 1x1.25 deg %.3f W/m^2\n",
+                sza_deg, sum.total, sum.cells, ref);
+    EXPECT_NEAR(sum.total, ref, 0.01 * ref);
+  }
+}
+
+TEST(SimEnv, ReflectivityMapIsSeededAndZonal) {
+  adcs::sim::ReflectivityConfig c;
+  c.seed = 11;
+  const adcs::sim::ReflectivityMap m1(c), m1b(c);
+  c.seed = 12;
+  const adcs::sim::ReflectivityMap m2(c);
+  c.variation = 0.0;
+  const adcs::sim::ReflectivityMap zonal(c);
+  double diff = 0.0, mean = 0.0, wsum = 0.0;
+  for (double lat = -85; lat <= 85; lat += 5) {
+    for (double lon = -180; lon < 180; lon += 7.5) {
+      const double la = lat * M_PI / 180, lo = lon * M_PI / 180;
+      const Vec3d v(std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la));
+      EXPECT_EQ(m1.at(v, 0.3), m1b.at(v, 0.3));
+      diff = std::fmax(diff, std::fabs(m1.at(v, 0.3) - m2.at(v, 0.3)));
+      mean += m1.at(v, 0.0) * std::cos(la);
+      wsum += std::cos(la);
+      EXPECT_GE(m1.at(v, 1.0), 0.02);
+      EXPECT_LE(m1.at(v, 1.0), 0.95);
+    }
+  }
+  EXPECT_GT(diff, 0.05);  // another seed, other clouds
+  // ECSS-E-ST-10-04C Eq. (F-1) without patches: equator a0 − a2/2 = 0.195, poles a0 + a2 ± c1
+  EXPECT_NEAR(zonal.at(Vec3d::UnitX(), 1.0), 0.195, 1e-6);
+  EXPECT_NEAR(zonal.at(Vec3d::UnitZ(), 1.0), 0.73, 1e-6);
+  EXPECT_NEAR(zonal.at(-Vec3d::UnitZ(), 1.0), 0.53, 1e-6);
+  EXPECT_NEAR(adcs::sim::ReflectivityMap::season_cos(2444960.5 + 365.25), 1.0, 1e-12);
+  std::printf("reflectivity map: area-weighted mean of seed 11 %.3f\n", mean / wsum);
 }
 
 TEST(SimEnv, AlbedoIsZeroOverTheNightSide) {

@@ -54,15 +54,18 @@ TEST(SimEstimation, SeedTable62ConditionsTwoOrbits) {
   adcs::test::report("G.sim.convergence_after_init", t_conv - t_init, "s", "<= 300 s", t_conv - t_init <= 300.0);
   adcs::test::report("G.sim.sun_vector_p95", sun95, "deg", "(photodiodes, albedo in truth)", true);
   adcs::test::report("G.sim.rate_error_p95", rate95, "deg/s", "(after convergence)", true);
-  // Goals met (measured seed 7: eclipse p95 2.34 / max 3.13°, converged 40 s after init):
+  // Goals met (measured seed 7: eclipse p95 2.34 / max 3.13°, converged 40 s after init;
+  // session 4 with the finer "grid" truth albedo and the zonal onboard ρ: 2.35 / 3.13°, 40 s):
   EXPECT_LE(e95, 3.0);
   EXPECT_LE(emax, 6.0);
   EXPECT_LE(t_conv - t_init, 300.0);
   EXPECT_LE(t_init, 60.0);
   // Sunlit p95 goal met since the per-step sun R and the albedo unit-norm fix (session 3:
-  // seed 7 1.43°, seeds 1–4 1.31–1.49°; before 2.66°). The max is not: it is the decay from
-  // 5° right after the convergence time (4.68°) and, after 300 s, the first samples after
-  // eclipse exit (3.25°): regression bounds, measured + ~10 %.
+  // seed 7 1.43°, seeds 1–4 1.31–1.49°; before 2.66°; session 4, "grid" truth albedo and the
+  // zonal onboard ρ: seed 7 1.40°, seeds 1–4 1.28–1.40°, with the uniform onboard ρ 1.62°).
+  // The max is not: it is the decay from 5° right after the convergence time (4.68°) and,
+  // after 300 s, the first samples after eclipse exit (3.25°, session 4 3.27°): regression
+  // bounds, measured + ~10 %. Sun vector p95 4.93° -> 4.13° (session 4).
   EXPECT_LE(s95, 1.5);
   EXPECT_LE(smax, 5.0);  // < 5° by the convergence definition
   EXPECT_LE(s3max, 3.6);

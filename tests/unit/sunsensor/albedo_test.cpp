@@ -1,8 +1,9 @@
-// Onboard albedo compensation (estimation/sunsensor/albedo_onboard.hpp) against a finer truth:
-// the seed 001 Eq. 4.5–4.6 sum over a global latitude/longitude grid (2° × 2.5° in CI,
-// 1° × 1.25° as the seed under ADCS_VERIFY=1) with a latitude- and longitude-varying
-// reflectivity map, each cell a separate direction (no single-direction approximation),
-// Earth radius 6378.137 km (onboard: 6371 km, uniform ρ = 0.3, 4 × 8 cap cells).
+// Onboard albedo compensation (estimation/sunsensor/albedo_onboard.hpp) against the
+// simulator's finer truth (host_sim/env/albedo.hpp GridAlbedoModel, the default truth of the
+// scenarios): seed 001 Eq. 4.5–4.6 over 24 × 48 cap cells (96 × 192 under ADCS_VERIFY=1), each
+// a separate direction, reflectivity map ECSS-E-ST-10-04C Eq. F-1 zonal mean with its seasonal
+// term + seeded ±0.15 cloud/surface patches, Earth radius 6378.137 km (onboard: 6371 km, 4 × 8
+// cap cells, the annual zonal mean only).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "estimation/sunsensor/albedo_pipeline.hpp"
+#include "host_sim/env/albedo.hpp"
 #include "tests/support/verify.hpp"
 #include "tests/unit/sunsensor/test_util.hpp"
 
@@ -25,52 +27,34 @@ using math::Vec3f;
 
 constexpr double kCut = 0.08715574274765817;  // cos 85°
 constexpr double kEsun = 1361.0;
+// cos(ω (JD − t0)) of ECSS Eq. F-1 at the estimation.toml start (2009-10-06 20:11 UTC)
+const double kSeason = adcs::sim::ReflectivityMap::season_cos(2455111.341);
 
-/// Truth reflectivity map: bright poles, darker tropics, a longitude wave (land/ocean stand-in).
-double rho_map(double lat, double lon) {
-  const double s = std::sin(lat);
-  return 0.18 + 0.40 * s * s + 0.05 * std::cos(lat) * std::cos(2.0 * lon);
-}
-
+/// The simulator's truth albedo (host_sim/env/albedo.hpp GridAlbedoModel: Bhanderi cells on a
+/// cap grid at the sub-satellite point, each its own direction) for sensors with normals n_N;
+/// N = Earth-fixed here. Normalised currents (÷ E_cal = E_sun) into out, returns Σ E_c.
 class TruthAlbedo {
  public:
-  TruthAlbedo(int nlat, int nlon, bool uniform = false) {
-    const double re = 6378.137, dlat = math::kPi<double> / nlat, dlon = 2.0 * math::kPi<double> / nlon;
-    for (int i = 0; i < nlat; ++i) {
-      const double lat = -math::kPi<double> / 2 + (i + 0.5) * dlat;
-      const double area = re * re * dlon * (std::sin(lat + dlat / 2) - std::sin(lat - dlat / 2));
-      for (int j = 0; j < nlon; ++j) {
-        const double lon = (j + 0.5) * dlon;
-        n_.emplace_back(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
-        a_.push_back(area * (uniform ? 0.3 : rho_map(lat, lon)));  // ρ A_c
-      }
-    }
-    re_ = re;
-  }
-  /// Normalised albedo currents of sensors with normals n_N (N = Earth-fixed here), seed 001
-  /// Eq. 4.5–4.6, and the total Σ E_c.
-  double faces(const Vec3d& r, const Vec3d& s, const Vec3d* n_N, int n, double* out) const {
-    for (int k = 0; k < n; ++k) out[k] = 0.0;
-    double total = 0.0;
-    for (std::size_t c = 0; c < n_.size(); ++c) {
-      const double cs = n_[c].dot(s);
-      if (cs <= 0.0) continue;
-      const Vec3d d = r - re_ * n_[c];
-      const double d2 = d.squaredNorm(), dn = std::sqrt(d2);
-      const double cv = n_[c].dot(d) / dn;
-      if (cv <= 0.0) continue;
-      const double e = a_[c] * kEsun * cs * cv / (math::kPi<double> * d2);
-      total += e;
-      for (int k = 0; k < n; ++k) out[k] += e * std::max(0.0, -n_N[k].dot(d) / dn) / kEsun;
-    }
-    return total;
+  TruthAlbedo(int rings, int sectors, const adcs::sim::ReflectivityConfig& rho, double season)
+      : grid_(rings, sectors, rho, 6378137.0), season_(season) {}
+  double faces(const Vec3d& r_km, const Vec3d& s, const Vec3d* n_N, int n, double* out) const {
+    adcs::sim::AlbedoResult sum;
+    adcs::sim::DeviceTruth t;  // dcm_BN = I: the normals are given in N
+    t.albedo_cells = grid_.evaluate(r_km * 1e3, s, math::Mat3d::Identity(), kEsun, season_, &sum);
+    for (int k = 0; k < n; ++k) out[k] = adcs::sim::albedo_on(t, n_N[k]) / kEsun;
+    return sum.total;
   }
 
  private:
-  std::vector<Vec3d> n_;
-  std::vector<double> a_;
-  double re_ = 0.0;
+  adcs::sim::GridAlbedoModel grid_;
+  double season_;
 };
+
+adcs::sim::ReflectivityConfig uniform_rho(double rho) {
+  adcs::sim::ReflectivityConfig c;
+  c.uniform = rho;
+  return c;
+}
 
 Quatd random_q(std::mt19937_64& eng) {
   std::normal_distribution<double> nd;
@@ -92,9 +76,10 @@ TEST(Albedo, AlignSunMakesPredictionMatch) {
 // The 32-cell cap model against the fine grid with the same uniform ρ = 0.3: total and the
 // six face currents.
 TEST(Albedo, OnboardCapModelMatchesFineGridForUniformEarth) {
-  const TruthAlbedo fine(adcs::test::full_size() ? 180 : 90, adcs::test::full_size() ? 288 : 144, true);
+  const TruthAlbedo fine(adcs::test::full_size() ? 96 : 48, adcs::test::full_size() ? 192 : 96, uniform_rho(0.3), 0.0);
   AlbedoConfig cfg;
   cfg.earth_radius_km = 6378.137f;
+  cfg.zonal = false;  // uniform ρ = 0.3 as the truth here
   Vec3f nb[kFaces];
   Vec3d nd6[kFaces];
   for (int f = 0; f < kFaces; ++f) {
@@ -123,7 +108,9 @@ TEST(Albedo, OnboardCapModelMatchesFineGridForUniformEarth) {
 // model (0.5 µA on 170 µA). Three-largest algorithm (seed 001) with and without compensation.
 TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
   const bool full = adcs::test::full_size();
-  const TruthAlbedo truth(full ? 180 : 60, full ? 288 : 96);
+  adcs::sim::ReflectivityConfig rho;  // the scenarios' default map, patches of seed 7
+  rho.seed = 7;
+  const TruthAlbedo truth(full ? 96 : 24, full ? 192 : 48, rho, kSeason);
   const int n_samples = adcs::test::scaled(600, 10000);
   std::mt19937_64 eng(2024);
   std::normal_distribution<double> nd;
@@ -131,11 +118,13 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
   const double sigma_c = 0.5e-6 / 170e-6;
   SixFaceConfig cfg;
   cfg.unit_norm_fix = false;
-  const AlbedoConfig alb;  // default: with the albedo unit-norm fix
+  const AlbedoConfig alb;  // default: zonal ρ, with the albedo unit-norm fix
   AlbedoConfig alb_nofix;
   alb_nofix.norm_fix = false;
+  AlbedoConfig alb_uniform;  // the onboard model before session 4: one ρ = 0.3
+  alb_uniform.zonal = false;
   const Vec3d s_N = Vec3d(1.0, 0.2, 0.1).normalized();
-  std::vector<double> e_raw, e_comp, e_comp0, e_nofix;
+  std::vector<double> e_raw, e_comp, e_comp0, e_nofix, e_uni, e_floor;
   int guard = 0;
   while (static_cast<int>(e_raw.size()) < n_samples && ++guard < 100 * n_samples) {
     const Vec3d u = Vec3d(nd(eng), nd(eng), nd(eng)).normalized();
@@ -149,10 +138,12 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
     double a[kFaces];
     truth.faces(r, s_N, n_N, kFaces, a);
     const Vec3d s_B = math::rotate(q, s_N);
-    float c[kFaces];
+    float c[kFaces], c_dark[kFaces];  // c_dark: the same currents without albedo (the algorithm's floor)
     for (int f = 0; f < kFaces; ++f) {
       const double d = face_normal_B(f).cast<double>().dot(s_B);
-      c[f] = static_cast<float>((d > kCut ? d : 0.0) + a[f] + sigma_c * nd(eng));
+      const double noise = sigma_c * nd(eng);
+      c[f] = static_cast<float>((d > kCut ? d : 0.0) + a[f] + noise);
+      c_dark[f] = static_cast<float>((d > kCut ? d : 0.0) + noise);
     }
     const Vec3d ax = Vec3d(nd(eng), nd(eng), nd(eng)).normalized();
     const Quatd q_err = math::from_axis_angle<double>(ax, math::deg2rad(5.0));
@@ -164,7 +155,13 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
     const SunVectorMeas m1 = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, alb, c, in, 1);
     const SunVectorMeas m2 = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, alb, c, in, 0);
     const SunVectorMeas m3 = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, alb_nofix, c, in, 1);
-    if (m0.flag != SunFlag::Ok || m1.flag != SunFlag::Ok || m2.flag != SunFlag::Ok || m3.flag != SunFlag::Ok) continue;
+    const SunVectorMeas m4 = sun_six_compensated(cfg, SixFaceAlgo::ThreeLargest, alb_uniform, c, in, 1);
+    if (m0.flag != SunFlag::Ok || m1.flag != SunFlag::Ok || m2.flag != SunFlag::Ok || m3.flag != SunFlag::Ok ||
+        m4.flag != SunFlag::Ok)
+      continue;
+    e_uni.push_back(math::rad2deg(angle_f(m4.s_B, s_B)));
+    const SunVectorMeas m5 = sun_three_largest(cfg, c_dark);
+    e_floor.push_back(m5.flag == SunFlag::Ok ? math::rad2deg(angle_f(m5.s_B, s_B)) : 180.0);
     e_nofix.push_back(math::rad2deg(angle_f(m3.s_B, s_B)));
     e_raw.push_back(math::rad2deg(angle_f(m0.s_B, s_B)));
     e_comp.push_back(math::rad2deg(angle_f(m1.s_B, s_B)));
@@ -175,7 +172,11 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
   const double p_raw = percentile(e_raw, 0.95), p_comp = percentile(e_comp, 0.95), p_c0 = percentile(e_comp0, 0.95);
   const double m_raw = percentile(e_raw, 1.0), m_comp = percentile(e_comp, 1.0);
   const double p_nofix = percentile(e_nofix, 0.95), m_nofix = percentile(e_nofix, 1.0);
+  const double p_uni = percentile(e_uni, 0.95), m_uni = percentile(e_uni, 1.0);
   std::printf("  compensated without the albedo unit-norm fix: p95 %.3f max %.3f\n", p_nofix, m_nofix);
+  std::printf("  compensated with the uniform onboard rho 0.3: p95 %.3f max %.3f\n", p_uni, m_uni);
+  const double p_floor = percentile(e_floor, 0.95), m_floor = percentile(e_floor, 1.0);
+  std::printf("  same attitudes without albedo (85 deg cut + noise): p95 %.3f max %.3f\n", p_floor, m_floor);
   std::printf("albedo-heavy arcs, n=%d: p95 uncomp %.3f deg max %.3f | comp(iter1) p95 %.3f max %.3f | comp(iter0) p95 %.3f\n",
               n_samples, p_raw, m_raw, p_comp, m_comp, p_c0);
   EXPECT_LE(p_comp, 0.5 * p_raw);
@@ -187,6 +188,9 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
   adcs::test::report("G.sun.albedo_comp_noiter_p95_deg", p_c0, "deg", "info (no re-alignment)", true);
   adcs::test::report("G.sun.albedo_comp_nofix_p95_deg", p_nofix, "deg", "info (without the albedo unit-norm fix)", true);
   adcs::test::report("G.sun.albedo_comp_nofix_max_deg", m_nofix, "deg", "info (without the albedo unit-norm fix)", true);
+  adcs::test::report("G.sun.albedo_free_p95_deg", p_floor, "deg", "info (no albedo: the 85 deg cut and noise)", true);
+  adcs::test::report("G.sun.albedo_comp_uniform_p95_deg", p_uni, "deg", "info (onboard uniform rho 0.3)", true);
+  adcs::test::report("G.sun.albedo_comp_uniform_max_deg", m_uni, "deg", "info (onboard uniform rho 0.3)", true);
 }
 
 // The albedo unit-norm fix: the onboard ρ (0.3) is 50 % low against a uniform ρ = 0.45 truth
@@ -196,9 +200,11 @@ TEST(Albedo, CompensationHalvesP95OnAlbedoHeavyArcs) {
 // vector without the fix keeps the residual.
 TEST(Albedo, UnitNormFixRemovesTheResidualOfTheEarthFacingFace) {
   AlbedoConfig truth_cfg;
+  truth_cfg.zonal = false;
   truth_cfg.reflectivity = 0.45f;
-  const AlbedoConfig onboard;  // ρ 0.3
-  AlbedoConfig onboard_nofix;
+  AlbedoConfig onboard;  // uniform ρ 0.3
+  onboard.zonal = false;
+  AlbedoConfig onboard_nofix = onboard;
   onboard_nofix.norm_fix = false;
   SixFaceConfig cfg;
   cfg.unit_norm_fix = false;
