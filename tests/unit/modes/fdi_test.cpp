@@ -227,6 +227,16 @@ struct GyroGen {
   }
 };
 
+/// Feeds g until a gyro axis latches (at most 1000 samples); returns the samples fed.
+int samples_until_gyro_fault(Supervisor& sup, GyroGen& g) {
+  int k = 0;
+  while (sup.gyro_failed() == 0 && k < 1000) {
+    sup.gyro_sample(g.sample());
+    ++k;
+  }
+  return k;
+}
+
 Supervisor adcs2_supervisor() {
   SupervisorConfig c;
   c.gyro = kAdcs2GyroHealth;
@@ -251,11 +261,7 @@ TEST(Fdi, StuckGyroAxisLatchesWithin2s) {
   GyroGen g;
   for (int k = 0; k < 100; ++k) sup.gyro_sample(g.sample());
   g.frozen[1] = true;
-  int k = 0;
-  while (sup.gyro_failed() == 0 && k < 1000) {
-    sup.gyro_sample(g.sample());
-    ++k;
-  }
+  const int k = samples_until_gyro_fault(sup, g);
   EXPECT_EQ(sup.gyro_failed(), 0x2);
   EXPECT_EQ(sup.gyro_fault(1), SensorFault::Stuck);
   EXPECT_LE(k, 21);  // 20 samples in the ±4-count band (the first one is the reference)
@@ -290,11 +296,7 @@ TEST(Fdi, NoisyGyroAxisLatchesWithinTwoWindows) {
   GyroGen g;
   for (int k = 0; k < 45; ++k) sup.gyro_sample(g.sample());
   g.sigma_dps[0] = 2.0;
-  int k = 0;
-  while (sup.gyro_failed() == 0 && k < 1000) {
-    sup.gyro_sample(g.sample());
-    ++k;
-  }
+  const int k = samples_until_gyro_fault(sup, g);
   EXPECT_EQ(sup.gyro_failed(), 0x1);
   EXPECT_EQ(sup.gyro_fault(0), SensorFault::Noisy);
   EXPECT_LE(k, 64);
