@@ -68,10 +68,12 @@ constexpr std::uint8_t kZeros[kMaxRecordSize]{};
 constexpr RecordSpec kSpecs[kRecCount] = {
     {0x01, 1, kConfigSize, 0, kConfigDefaults.b},
     {0x02, 1, kTestSeqSize, 0, kZeros},
-    {0x03, 1, kBootSize, 0, kZeros},
+    {0x03, 2, kBootSize, 0, kZeros},
     {0x10, 1, kKeyRecSize, kRecSecurity | kRecSecret, nullptr},
     {0x11, 1, kReplaySize, kRecSecurity, nullptr},
+    {0x20, 1, kTleRecSize, 0, kZeros},
 };
+static_assert(kTleRecSize <= kMaxRecordSize, "TLE record larger than a store record");
 
 }  // namespace
 
@@ -138,6 +140,7 @@ void encode(const ModePersist& p, std::uint8_t out[kBootSize]) {
   w.u8(p.last_reset_cause);
   w.u32(p.last_uptime_s);
   w.u8(p.short_boot_streak);
+  w.u8(p.commanded_reset);
 }
 
 ModePersist decode_boot(const std::uint8_t in[kBootSize]) {
@@ -149,6 +152,7 @@ ModePersist decode_boot(const std::uint8_t in[kBootSize]) {
   p.last_reset_cause = r.u8();
   p.last_uptime_s = r.u32();
   p.short_boot_streak = r.u8();
+  p.commanded_reset = r.u8();
   return p;
 }
 

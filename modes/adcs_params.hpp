@@ -17,7 +17,8 @@ enum ParamRecord : std::uint8_t {
   kRecBoot = 2,     //!< ModePersist (§6.8 timer, boot counter, reset storm)
   kRecKey = 3,      //!< TC authentication key (security, secret)
   kRecReplay = 4,   //!< TC replay counter (security)
-  kRecCount = 5,
+  kRecTle = 5,      //!< ADCS_TLE: the two lines of the orbit in use (ADCS2; App. H.1.1 "TLE updates for the ADCS2")
+  kRecCount = 6,    //!< ADCS2's table; ADCS1 stores the first kRecTle records (no estimator)
 };
 
 /// Table H.2 (seed TBDs resolved as documented in docs/MODES.md).
@@ -46,7 +47,7 @@ struct TestSequence {
   TestStep steps[8];
 };
 inline constexpr std::size_t kTestSeqSize = 32;
-inline constexpr std::size_t kBootSize = 13;
+inline constexpr std::size_t kBootSize = 14;  //!< ModePersist (layout version 2: commanded_reset)
 
 inline constexpr std::size_t kKeySize = 32;
 struct KeyRecord {
@@ -59,6 +60,17 @@ struct ReplayRecord {
   std::uint64_t last_seq = 0;  //!< last accepted telecommand sequence number
 };
 inline constexpr std::size_t kReplaySize = 8;
+
+/// ADCS_TLE as uploaded (dictionary type "tle"): line 1 then line 2, 69 ASCII characters each,
+/// no terminators. All zeros (the blank-store default): no TLE stored. The strict parse
+/// (estimation/sgp4/tle.hpp) runs before a write and again when it is loaded at boot.
+inline constexpr std::size_t kTleLineChars = 69;
+inline constexpr std::size_t kTleRecSize = 2 * kTleLineChars;
+struct TleRecord {
+  std::uint8_t lines[kTleRecSize] = {};
+  /// Line numbers in column 1 of both lines (a record written by ADCS_TLE); parse to trust it.
+  bool present() const { return lines[0] == '1' && lines[kTleLineChars] == '2'; }
+};
 
 /// Table H.2 intervals and the ordering omega_hys1 < omega_hys2, omega_hys3.
 [[nodiscard]] Status validate(const ConfigParams& p);

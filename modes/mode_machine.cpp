@@ -78,14 +78,20 @@ void ModeMachine::reject_event(std::uint64_t t_ms, Mode target, Reject r) {
 
 void ModeMachine::power_on(std::uint64_t t_ms, ResetCause cause, const ModePersist& stored) {
   p_ = stored;
-  const bool short_boot = stored.boot_count > 0 && stored.last_uptime_s < cfg_.storm_min_uptime_s;
+  // A recorded commanded reset is believed unless the hardware saw a watchdog or brown-out
+  // reset (the MCU hung or lost power on the way): those stay uncommanded (docs/MODES.md).
+  const bool commanded = stored.commanded_reset != 0 && cause != ResetCause::Watchdog &&
+                         cause != ResetCause::Brownout;
+  const bool short_boot =
+      !commanded && stored.boot_count > 0 && stored.last_uptime_s < cfg_.storm_min_uptime_s;
   if (!short_boot) {
     p_.short_boot_streak = 0;
   } else if (p_.short_boot_streak < 0xFFU) {
     ++p_.short_boot_streak;
   }
   if (p_.boot_count < 0xFFFFU) ++p_.boot_count;
-  p_.last_reset_cause = static_cast<std::uint8_t>(cause);
+  p_.last_reset_cause = static_cast<std::uint8_t>(commanded ? ResetCause::Commanded : cause);
+  p_.commanded_reset = 0;
   p_.last_uptime_s = 0;
   if (p_.boot_elapsed_s > cfg_.start_delay_s) p_.boot_elapsed_s = cfg_.start_delay_s;
   persist_due_ = true;
@@ -114,6 +120,15 @@ void ModeMachine::power_off(std::uint64_t t_ms) {
   p_.last_uptime_s = cfg_.storm_min_uptime_s;  // a commanded off is not a short boot
   persist_due_ = true;
   enter(t_ms, Mode::Off, Cause::PowerOff);
+}
+
+void ModeMachine::prepare_commanded_reset(std::uint64_t t_ms) {
+  if (p_.detumble_started == 0) {
+    const std::uint64_t e = static_cast<std::uint64_t>(elapsed_at_boot_s_) + uptime_s(t_ms);
+    p_.boot_elapsed_s = e > cfg_.start_delay_s ? cfg_.start_delay_s : static_cast<std::uint32_t>(e);
+  }
+  p_.commanded_reset = 1;
+  persist_due_ = true;
 }
 
 void ModeMachine::after_diagnostics(std::uint64_t t_ms, Cause c) {

@@ -17,9 +17,11 @@
 // DETUMBLE: "When the ADCS is started, it automatically enters this state").
 //
 // Reset storm (§6.7, project policy): a boot whose predecessor ran less than
-// storm_min_uptime_s (and did not end with a commanded power_off) counts as a short boot; after
-// storm_resets consecutive short boots the machine holds IDLE with actuators off until it has
-// been up storm_hold_s, or ground commands a mode.
+// storm_min_uptime_s counts as a short boot unless the predecessor ended commanded (power_off,
+// or an authenticated reboot/shutdown recorded with prepare_commanded_reset() before the reset,
+// and the hardware then reported neither a watchdog nor a brown-out reset); after storm_resets
+// consecutive short boots the machine holds IDLE with actuators off until it has been up
+// storm_hold_s, or ground commands a mode. A commanded reset clears the streak (ground acted).
 #pragma once
 #include <cstdint>
 
@@ -59,6 +61,7 @@ struct ModePersist {
   std::uint8_t last_reset_cause = 0;  //!< ResetCause of the present boot
   std::uint32_t last_uptime_s = 0;    //!< [s] uptime of this boot, saturated at storm_min_uptime_s
   std::uint8_t short_boot_streak = 0; //!< consecutive short boots (reset-storm counter)
+  std::uint8_t commanded_reset = 0;   //!< 1: a commanded reset was recorded before it happened (consumed by power_on)
 };
 
 enum class DiagResult : std::uint8_t {
@@ -113,6 +116,10 @@ class ModeMachine {
 
   void power_on(std::uint64_t t_ms, ResetCause cause, const ModePersist& stored);
   void power_off(std::uint64_t t_ms);
+  /// An authenticated reboot/shutdown is about to reset the MCU: records it in the boot record
+  /// (persist_due(); the firmware writes it before resetting) with the §6.8 elapsed time, so
+  /// the next power_on reports ResetCause::Commanded and does not count a short boot.
+  void prepare_commanded_reset(std::uint64_t t_ms);
   void step(const StepInput& in);
 
   /// ADCS2_IDLE / _DETUMBLE / _STANDBY / _TEST / _POINTING (Table H.1). `rate`/`detumble_done`

@@ -150,7 +150,10 @@ constexpr const char* to_string(Reject r) {
   return "?";
 }
 
-/// Reset cause as read from the MCU's reset controller at boot.
-enum class ResetCause : std::uint8_t { PowerOn, Brownout, Watchdog, Software, External, Unknown };
+/// Reset cause as read from the MCU's reset controller at boot. Commanded is never read from
+/// the hardware: ModeMachine::power_on reports it for a boot whose predecessor recorded a
+/// commanded reset in the boot record (ModeMachine::prepare_commanded_reset) and that the
+/// hardware did not see as a watchdog or brown-out reset (docs/MODES.md "Reset storm").
+enum class ResetCause : std::uint8_t { PowerOn, Brownout, Watchdog, Software, External, Unknown, Commanded };
 
 }  // namespace adcs::modes

@@ -62,8 +62,12 @@ Status ParamStore::init() {
   std::size_t page = base_page_;
   layout_ok_ = false;
   if (ps == 0) return Status::InvalidArgument;
+  std::size_t cached = 0;
   for (std::size_t i = 0; i < n_; ++i) {
     if (specs_[i].size == 0 || specs_[i].size > kMaxRecordSize) return Status::InvalidArgument;
+    if (specs_[i].size > kCacheBytes - cached) return Status::NoResource;
+    cache_off_[i] = static_cast<std::uint16_t>(cached);
+    cached += specs_[i].size;
     pages_per_copy_[i] = (specs_[i].size + kCopyOverhead + ps - 1) / ps;
     first_page_[i] = page;
     page += kCopies * pages_per_copy_[i];
@@ -168,7 +172,7 @@ Status ParamStore::load(std::size_t idx) {
   const bool security = (sp.flags & kRecSecurity) != 0;
   if (!v.have_value) {
     if (security && !v.blank) {
-      std::memset(cache_[idx], 0, sp.size);
+      std::memset(cache_ + cache_off_[idx], 0, sp.size);
       if (state_[idx] != RecordState::SecurityLost) event(StoreEventKind::SecurityLost, idx, 0);
       state_[idx] = RecordState::SecurityLost;
       return Status::Crc;
@@ -183,7 +187,7 @@ Status ParamStore::load(std::size_t idx) {
       const Status w = write_copy(idx, c, seq, val);
       if (w != Status::Ok) return w;
     }
-    std::memcpy(cache_[idx], val, sp.size);
+    std::memcpy(cache_ + cache_off_[idx], val, sp.size);
     seq_[idx] = seq;
     if (!v.blank) event(StoreEventKind::DefaultsLoaded, idx, 0);
     state_[idx] = v.blank ? RecordState::Blank : RecordState::DefaultsLoaded;
@@ -199,7 +203,7 @@ Status ParamStore::load(std::size_t idx) {
           idx, c);
     repaired = true;
   }
-  std::memcpy(cache_[idx], val, sp.size);
+  std::memcpy(cache_ + cache_off_[idx], val, sp.size);
   seq_[idx] = v.seq;
   if (repaired) {
     state_[idx] = RecordState::Repaired;
@@ -212,7 +216,7 @@ Status ParamStore::load(std::size_t idx) {
 Status ParamStore::read(std::size_t idx, std::uint8_t* out, std::size_t len) const {
   if (!layout_ok_ || idx >= n_ || len != specs_[idx].size) return Status::InvalidArgument;
   if (state_[idx] == RecordState::SecurityLost) return Status::Crc;
-  std::memcpy(out, cache_[idx], len);
+  std::memcpy(out, cache_ + cache_off_[idx], len);
   return Status::Ok;
 }
 
@@ -231,7 +235,7 @@ Status ParamStore::write(std::size_t idx, const std::uint8_t* data, std::size_t 
       return s;
     }
   }
-  std::memcpy(cache_[idx], data, len);
+  std::memcpy(cache_ + cache_off_[idx], data, len);
   seq_[idx] = seq;
   state_[idx] = RecordState::Ok;
   return Status::Ok;

@@ -26,8 +26,10 @@
 
 namespace adcs::modes {
 
-inline constexpr std::size_t kMaxRecordSize = 64;   //!< [byte] payload
+inline constexpr std::size_t kMaxRecordSize = 140;  //!< [byte] payload (the TLE record: 138)
 inline constexpr std::size_t kMaxRecords = 8;
+/// [byte] RAM cache of all payloads together (records packed: the ADCS table needs 282 B).
+inline constexpr std::size_t kCacheBytes = 320;
 inline constexpr std::size_t kCopies = 3;
 inline constexpr std::size_t kCopyHeader = 10;      //!< [byte]
 inline constexpr std::size_t kCopyOverhead = kCopyHeader + 4;
@@ -81,7 +83,8 @@ class ParamStore {
  public:
   using Events = EventQueue<StoreEvent, 16>;
 
-  /// Records are laid out from page `base_page` on; init() checks that they fit.
+  /// Records are laid out from page `base_page` on; init() checks that they fit (pages, and
+  /// the payloads together in kCacheBytes).
   ParamStore(hal::Nvm& nvm, const RecordSpec* specs, std::size_t n, std::size_t base_page = 0);
 
   /// Load every record (vote, repair, defaults). Ok unless the layout does not fit the NVM or
@@ -122,7 +125,8 @@ class ParamStore {
   std::size_t base_page_;
   std::size_t pages_per_copy_[kMaxRecords]{};
   std::size_t first_page_[kMaxRecords]{};
-  std::uint8_t cache_[kMaxRecords][kMaxRecordSize]{};
+  std::uint16_t cache_off_[kMaxRecords]{};  //!< [byte] payload offset of each record in cache_
+  std::uint8_t cache_[kCacheBytes]{};
   std::uint32_t seq_[kMaxRecords]{};
   RecordState state_[kMaxRecords]{};
   std::size_t scrub_next_ = 0;

@@ -36,8 +36,101 @@ Status Adcs2App::init() {
     return s;
   }
   (void)modes_.init(clock_.now_us());  // a failed store leaves defaults (init_status())
+  load_stored_tle();
   core_.set_watchdog(watchdog_);
   return core_.init();
+}
+
+// After a successful parse: both lines hold at least their 69 columns.
+void Adcs2App::copy_tle(const char* line1, const char* line2) {
+  for (std::size_t k = 0; k < modes::kTleLineChars; ++k) {
+    tle_[0][k] = line1[k];
+    tle_[1][k] = line2[k];
+  }
+  tle_[0][modes::kTleLineChars] = '\0';
+  tle_[1][modes::kTleLineChars] = '\0';
+  tle_ok_ = true;
+}
+
+// The ADCS_TLE record (three copies): a stored orbit survives the reset.
+void Adcs2App::load_stored_tle() {
+  modes::TleRecord r;
+  if (modes_.store().read(modes::kRecTle, r.lines, sizeof r.lines) != Status::Ok || !r.present()) return;
+  char l1[modes::kTleLineChars + 1]{};
+  char l2[modes::kTleLineChars + 1]{};
+  for (std::size_t k = 0; k < modes::kTleLineChars; ++k) {
+    l1[k] = static_cast<char>(r.lines[k]);
+    l2[k] = static_cast<char>(r.lines[modes::kTleLineChars + k]);
+  }
+  if (!ok(est_.set_tle(l1, l2))) return;  // parse + SGP4 check (CRC-valid, so only a layout change)
+  copy_tle(l1, l2);
+  tle_stored_ = true;
+}
+
+Status Adcs2App::apply_estimation() {
+  if (!est_base_set_ || !est_time_ || !tle_ok_) return Status::NotReady;
+  EstimationConfig c = est_base_;
+  c.tle_line1 = tle_[0];
+  c.tle_line2 = tle_[1];
+  return est_.configure(c, est_adc_);
+}
+
+Status Adcs2App::set_estimation_config(const EstimationConfig& base, hal::Adc* adc, bool has_time) {
+  const est::JulianDate synced = est_base_.utc_at_t0;  // a TIME_SYNC of this boot stays
+  const TimeUs synced_at = est_base_.t0_us;
+  est_base_ = base;
+  est_base_.tle_line1 = nullptr;
+  est_base_.tle_line2 = nullptr;
+  if (!has_time) {
+    est_base_.utc_at_t0 = synced;
+    est_base_.t0_us = synced_at;
+  }
+  est_adc_ = adc;
+  est_base_set_ = true;
+  est_time_ = est_time_ || has_time;
+  if (!tle_stored_ && base.tle_line1 != nullptr && base.tle_line2 != nullptr) {
+    if (!ok(est_.set_tle(base.tle_line1, base.tle_line2))) return Status::InvalidArgument;
+    copy_tle(base.tle_line1, base.tle_line2);
+  }
+  const Status s = apply_estimation();
+  return s == Status::NotReady ? Status::Ok : s;  // waits for its orbit / time
+}
+
+Status Adcs2Orbit::install_tle(const est::Tle& /*tle*/, const char* line1, const char* line2) {
+  return app_.install_tle(line1, line2);
+}
+
+void Adcs2Orbit::set_utc(std::uint64_t unix_ms, TimeUs at_us) { app_.set_utc(unix_ms, at_us); }
+
+OrbitInputs& Adcs2App::orbit_inputs() { return orbit_; }
+
+Status Adcs2App::install_tle(const char* line1, const char* line2) {
+  const Status s = est_.set_tle(line1, line2);  // keeps the filter when running
+  if (!ok(s)) return s;
+  copy_tle(line1, line2);
+  tle_stored_ = true;  // the telecommand target persists it next
+  if (!est_.configured()) {
+    const Status a = apply_estimation();
+    if (a != Status::NotReady) return a;
+  }
+  return Status::Ok;
+}
+
+// TIME_SYNC: board time 0 is UTC(at_us) - at_us; the Julian date of unix_ms (1970-01-01T00:00Z
+// = JD 2440587.5) at board time at_us.
+void Adcs2App::set_utc(std::uint64_t unix_ms, TimeUs at_us) {
+  est::JulianDate jd;
+  const std::uint64_t days = unix_ms / 86400000U;
+  jd.day = 2440587.5 + static_cast<double>(days);
+  jd.frac = static_cast<double>(unix_ms % 86400000U) / 86400000.0;
+  est_base_.utc_at_t0 = jd;
+  est_base_.t0_us = at_us;
+  est_time_ = true;
+  if (est_.configured()) {
+    est_.set_time_reference(jd, at_us);
+  } else {
+    (void)apply_estimation();  // NotReady until an orbit is known
+  }
 }
 
 void Adcs2App::set_detumble_enabled(bool on) {

@@ -10,9 +10,10 @@
 // rule, seed 001 §3.1.3), gyro mean of the last ten 10 Hz samples.
 // Filter: AttitudeUkf12f with the tuned ADCS2 configuration (estimation/attitude/ukf_tuning.hpp),
 // initialised by the SVD Wahba solution only when trusted (Table 6.1 step 0.1); bias estimate
-// kept across re-initialisations (§6.3.3). The TLE and epoch come from configure() — in the
-// simulator from the scenario at node construction; in flight from the ADCS_TLE telecommand
-// (not yet wired). Outputs are Stamped with validity; telemetry says why it distrusts itself.
+// kept across re-initialisations (§6.3.3). The TLE and epoch come from configure() (Adcs2App:
+// the stored ADCS_TLE, or the scenario's in the simulator), later from set_tle() (ADCS_TLE)
+// and set_time_reference() (TIME_SYNC). Outputs are Stamped with validity; telemetry says why
+// it distrusts itself.
 #pragma once
 #include <cstdint>
 
@@ -119,6 +120,14 @@ class EstimationTask {
   /// Parses the TLE, initialises SGP4 and the filter; adc nullptr: no gyros/sun sensors.
   [[nodiscard]] Status configure(const EstimationConfig& cfg, hal::Adc* adc);
   bool configured() const { return configured_; }
+  /// ADCS_TLE (flight path: AppTcTarget -> Adcs2App): strict parse and SGP4 initialisation
+  /// into a temporary; InvalidArgument and nothing changed if either refuses. Otherwise the
+  /// onboard models use the orbit from the next step(); the attitude filter, its biases and
+  /// the time reference keep running (the orbit only moves the reference vectors). Before
+  /// configure() only the check is made (configure() takes the orbit from its config).
+  [[nodiscard]] Status set_tle(const char* line1, const char* line2);
+  /// TIME_SYNC: UTC at board time t0_us (replaces configure()'s reference; filter kept).
+  void set_time_reference(const est::JulianDate& utc_at_t0, TimeUs t0_us);
   /// 10 Hz: one gyro sample into the running mean (not while the FDI excludes the gyro).
   void sample_gyro(TimeUs now_us);
   /// One gyro read without the mean (DIAGNOSTICS); last_gyro() holds it, as after sample_gyro.

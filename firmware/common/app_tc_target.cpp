@@ -19,6 +19,13 @@ void AppTcTarget::load() {
   if (core_.store().read(modes::kRecTestSeq, t, sizeof t) == Status::Ok) {
     seq_ = modes::decode_test_seq(t);
   }
+  modes::TleRecord r;
+  if (core_.store().record_count() > modes::kRecTle &&
+      core_.store().read(modes::kRecTle, r.lines, sizeof r.lines) == Status::Ok && r.present()) {
+    std::memcpy(ram_.tle, r.lines, sizeof ram_.tle);
+    tle_epoch(ram_.tle, ram_.tle_epoch_year, ram_.tle_epoch_day_x1e3);
+    ram_.tle_valid = true;
+  }
 }
 
 // Persist first (three copies), then apply: a refused write changes nothing.
@@ -70,8 +77,8 @@ void tle_epoch(const std::uint8_t* line1, std::uint8_t& year, std::uint32_t& day
     const std::uint8_t c = (e[k] >= '0' && e[k] <= '9') ? e[k] : static_cast<std::uint8_t>('0');
     v = v * 10U + static_cast<std::uint32_t>(c - '0');
   }
-  year = static_cast<std::uint8_t>(v / 100000000U);
-  day_x1e3 = v % 100000000U;
+  year = static_cast<std::uint8_t>(v / 1000000U);  // 8 digits: YY DDD ddd
+  day_x1e3 = v % 1000000U;
 }
 
 modes::TleUpload AppTcTarget::upload_tle(const std::uint8_t* lines) {
@@ -88,9 +95,21 @@ modes::TleUpload AppTcTarget::upload_tle(const std::uint8_t* lines) {
     out.reason = r.reason;
     return out;
   }
+  if (core_.store().record_count() <= modes::kRecTle) {
+    out.status = Status::Unsupported;
+    out.reason = "no TLE record on this board (App. H.1.1: TLE updates are for ADCS2)";
+    return out;
+  }
+  // Estimator first (it may refuse the orbit: nothing changes), then the three copies.
   if (orbit_ != nullptr && orbit_->install_tle(tle, l1, l2) != Status::Ok) {
     out.status = Status::Fault;
     out.reason = "the estimation refused the orbit (SGP4 initialisation)";
+    return out;
+  }
+  static_assert(modes::kTleRecSize == 2 * dict::kTleLineLen, "TLE record = the ADCS_TLE argument");
+  if (core_.store().write(modes::kRecTle, lines, modes::kTleRecSize) != Status::Ok) {
+    out.status = Status::Fault;
+    out.reason = "parameter store write failed: the orbit is used until the next reset";
     return out;
   }
   std::memcpy(ram_.tle, lines, sizeof ram_.tle);

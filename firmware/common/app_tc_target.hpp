@@ -5,9 +5,11 @@
 //   parameter sets, ADCS2_*_DRIVER, attitude refs   -> the store (three copies, App. H.1.1)
 //                                                      and ModeCore::apply_config() at once
 //   EN/DIS_DRIVER                                    -> ModeCore::driver_override()
-//   ADCS_TLE (Table H.1)                             -> parsed strictly (estimation/sgp4), kept
-//                                                      in RAM (the store has no TLE record) and
-//                                                      installed through OrbitInputs (ADCS2)
+//   ADCS_TLE (Table H.1)                             -> parsed strictly (estimation/sgp4),
+//                                                      installed through OrbitInputs (ADCS2's
+//                                                      estimator), then persisted (record
+//                                                      kRecTle, three copies); at boot the
+//                                                      application loads it (Adcs2App::init)
 //   TIME_SYNC                                        -> on-board UTC + OrbitInputs::set_utc
 //   ADCS2_SAMPLE                                     -> a request the CSP node starts
 //   AppTcTarget tgt(app.modes());  tgt.load();  modes::TcDispatcher tc(app.modes().machine(),
@@ -21,30 +23,17 @@
 #include "common/core/status.hpp"
 #include "estimation/sgp4/tle.hpp"
 #include "firmware/common/mode_core.hpp"
+#include "firmware/common/orbit_inputs.hpp"
 #include "modes/tc_dispatch.hpp"
 
 namespace adcs::fw {
-
-/// Where the orbit and the clock of the attitude estimation come from (ADCS2's
-/// EstimationTask; the simulator implements it over its task). Not set on ADCS1.
-class OrbitInputs {
- public:
-  /// A strictly parsed TLE (the two 69-character lines are NUL-terminated): replaces the
-  /// one in use. Non-Ok: refused (the estimation keeps the previous one).
-  [[nodiscard]] virtual Status install_tle(const est::Tle& tle, const char* line1, const char* line2) = 0;
-  /// UTC [ms since 1970] at board time at_us (TIME_SYNC).
-  virtual void set_utc(std::uint64_t unix_ms, TimeUs at_us) = 0;
-
- protected:
-  ~OrbitInputs() = default;
-};
 
 /// RAM state the telecommands leave behind (lost at a reset, like the MCU's RAM).
 struct TcRamState {
   bool time_valid = false;
   std::uint64_t sync_unix_ms = 0;  //!< [ms] UTC at sync_at_us
   TimeUs sync_at_us = 0;           //!< [us] board time of the last TIME_SYNC
-  std::uint8_t tle[2 * dict::kTleLineLen]{};
+  std::uint8_t tle[2 * dict::kTleLineLen]{};  //!< the stored TLE (load(), then each ADCS_TLE)
   bool tle_valid = false;
   std::uint8_t tle_epoch_year = 0;       //!< two-digit year of the TLE epoch
   std::uint32_t tle_epoch_day_x1e3 = 0;  //!< day of year x 1000
@@ -68,7 +57,7 @@ class AppTcTarget final : public modes::TcTarget,    // NOLINT(cppcoreguidelines
   explicit AppTcTarget(ModeCore& core);
   AppTcTarget(const AppTcTarget&) = delete;
   AppTcTarget& operator=(const AppTcTarget&) = delete;
-  /// Reads the TEST sequence record (after ModeCore::init()).
+  /// Reads the TEST sequence and the TLE records (after ModeCore::init()).
   void load();
   void set_orbit_inputs(OrbitInputs* o) { orbit_ = o; }
   void set_now(TimeUs now_us) { now_us_ = now_us; }

@@ -36,7 +36,7 @@ ModeCore::ModeCore(modes::Board board, const ModeHardware& mh)
       start_(mh.start),
       reset_cause_(mh.reset_cause),
       store_(mh.nvm != nullptr ? *mh.nvm : static_cast<hal::Nvm&>(ram_), modes::adcs_record_specs(),
-             modes::kRecCount),
+             board == modes::Board::Adcs1 ? modes::kRecTle : modes::kRecCount),  // no TLE on ADCS1
       machine_(modes::ModeConfig{}),
       sup_(modes::SupervisorConfig{}) {}
 
@@ -353,6 +353,13 @@ Status ModeCore::apply_config(const modes::ConfigParams& c) {
   cfg_ = c;  // drivers_enabled reaches the supervisor at the next step()
   machine_.configure(mc);
   return Status::Ok;
+}
+
+Status ModeCore::prepare_commanded_reset(TimeUs now_us) {
+  machine_.prepare_commanded_reset(ms(now_us));
+  const std::uint32_t failures = counters_.persist_failures;
+  write_persist();
+  return counters_.persist_failures == failures && !machine_.persist_due() ? Status::Ok : Status::Fault;
 }
 
 modes::CommandResult ModeCore::request_clear_prohibition(TimeUs now_us) {

@@ -138,7 +138,7 @@ struct DiagReport {
 class RamNvm final : public hal::Nvm {  // NOLINT(cppcoreguidelines-virtual-class-destructor): final, owned by value
  public:
   static constexpr std::size_t kPageSize = 64;
-  static constexpr std::size_t kPages = 18;  //!< the ADCS records (docs/MODES.md): 18 pages
+  static constexpr std::size_t kPages = 27;  //!< the ADCS records (docs/MODES.md): 27 pages with the TLE
   RamNvm();
   std::size_t page_size() const override { return kPageSize; }
   std::size_t page_count() const override { return kPages; }
@@ -191,6 +191,11 @@ class ModeCore {
   modes::CommandResult request(TimeUs now_us, modes::Mode target);
   modes::CommandResult request_diagnostics(TimeUs now_us);
   modes::CommandResult request_clear_prohibition(TimeUs now_us);
+  /// An authenticated reboot/shutdown (CSP reboot port) resets the board next: the commanded
+  /// reset goes into the boot record now, before the reset, so the next boot is not counted
+  /// as a short one (docs/MODES.md "Reset storm"). Non-Ok: not persisted (the next boot
+  /// then counts as uncommanded).
+  [[nodiscard]] Status prepare_commanded_reset(TimeUs now_us);
   /// A validated configuration a telecommand has just written to the store (Table H.2):
   /// thresholds, start timer, pointing reference and slots, drivers_enabled take effect at
   /// once; magnetorquer_set at the next DIAGNOSTICS or boot (the supervisor is rebuilt there).

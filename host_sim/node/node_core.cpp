@@ -161,13 +161,16 @@ modes::TcFrame NodeCore::frame(const csp::Packet& req) {
 }
 
 // CSP reboot/shutdown: authenticated on this node (libcsp's service is open). No reply.
-// The owner of the node resets or stops the board (ModeCore keeps its boot record; the
-// commanded reboot is not told apart from a short boot yet: docs/MODES.md).
-void NodeCore::handle_reboot(const csp::Packet& req, std::uint64_t /*now_us*/) {
+// The commanded reset goes into the boot record first (ModeCore::prepare_commanded_reset:
+// the next boot reports ResetCause::Commanded and is not a short boot for the reset-storm
+// guard, docs/MODES.md); then the owner of the node resets or stops the board. A failed
+// write does not stop the reset (it was commanded): that boot counts as uncommanded.
+void NodeCore::handle_reboot(const csp::Packet& req, std::uint64_t now_us) {
   const modes::SystemRequest r = tc_.reboot(frame(req));
   if (r == modes::SystemRequest::None) {
     return;
   }
+  (void)target_.core().prepare_commanded_reset(static_cast<TimeUs>(now_us));
   if (r == modes::SystemRequest::Reboot) {
     sys_.request_reboot();
   } else {

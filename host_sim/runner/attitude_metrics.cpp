@@ -59,8 +59,7 @@ void AttitudeMetrics::trace(double t, const math::Quatd& q_BN, const math::Vec3d
                kDeg * double(o.value.sigma_att_rad), kDeg * ev.x(), kDeg * ev.y(), kDeg * ev.z());
 }
 
-Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Scenario& sc,
-                            const EnvironmentModel& env) {
+fw::EstimationConfig estimation_config(const Scenario& sc, const EnvironmentModel& env) {
   fw::EstimationConfig c;
   c.tle_line1 = sc.env.tle_line1.c_str();
   c.tle_line2 = sc.env.tle_line2.c_str();
@@ -73,7 +72,7 @@ Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Sce
   c.inertia_B = sc.spacecraft.inertia_B.cast<float>();  // nominal (the truth has inertia_error)
   c.albedo_compensation = sc.albedo_compensation != "off";
   c.albedo.zonal = sc.albedo_compensation == "zonal";
-  return task.configure(c, &board.adc());
+  return c;
 }
 
 void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3d& omega_BN_B,

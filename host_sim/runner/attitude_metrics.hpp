@@ -34,11 +34,10 @@ namespace adcs::sim {
 
 class SimBoard;
 
-/// TLE lines and start epoch of the scenario into an ADCS2 estimation task, with the board
-/// ADC (gyros, photodiodes). The task keeps no pointer to the strings. Board time 0 = start.
-/// (Flight: the ADCS_TLE telecommand and the time sync; not wired yet.)
-[[nodiscard]] Status configure_estimation(fw::EstimationTask& task, SimBoard& board, const Scenario& sc,
-                                          const EnvironmentModel& env);
+/// The ADCS2 estimator's set-up from the scenario: TLE lines (pointing into sc: copy them,
+/// FirmwareNode::set_estimation does) and start epoch (board time 0 = start), magnet, inertia,
+/// albedo compensation. In flight the orbit comes from ADCS_TLE and the time from TIME_SYNC.
+fw::EstimationConfig estimation_config(const Scenario& sc, const EnvironmentModel& env);
 
 class AttitudeMetrics {
  public:

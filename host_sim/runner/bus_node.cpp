@@ -8,8 +8,6 @@
 #include <stdexcept>
 
 #include "can_protocol/dictionary/dictionary_gen.hpp"
-#include "estimation/time/calendar.hpp"
-#include "host_sim/runner/attitude_metrics.hpp"
 
 #ifndef ADCS_FW_VERSION_STR
 #define ADCS_FW_VERSION_STR "0.0.0"
@@ -25,63 +23,7 @@ std::int16_t sat16(double v) {
   return static_cast<std::int16_t>(std::lround(std::clamp(v, -32767.0, 32767.0)));
 }
 
-/// ISO 8601 UTC of a split JD, whole seconds ("YYYY-MM-DDTHH:MM:SSZ", EnvConfig::start_utc).
-std::string iso_utc(const est::JulianDate& jd) {
-  est::CalendarDate c = est::calendar_from_jd(jd);
-  char b[32];
-  std::snprintf(b, sizeof b, "%04d-%02d-%02dT%02d:%02d:%02dZ", c.year, c.month, c.day, c.hour, c.minute,
-                static_cast<int>(std::floor(c.second)));
-  return b;
-}
-
-est::JulianDate jd_of_unix_ms(std::uint64_t unix_ms) {
-  const std::uint64_t day = unix_ms / 86400000U;
-  est::JulianDate jd;
-  jd.day = 2440587.5 + static_cast<double>(day);  // 1970-01-01T00:00Z
-  jd.frac = static_cast<double>(unix_ms % 86400000U) / 86400000.0;
-  return jd;
-}
-
 }  // namespace
-
-SimOrbitInputs::SimOrbitInputs(FirmwareNode& fw, const Scenario& sc) : fw_(fw), sc_(sc) {
-  if (sc_.env.start_utc.empty()) sc_.env.start_utc = iso_utc(EnvironmentModel(sc_.env).start_jd_utc());
-}
-
-Status SimOrbitInputs::reconfigure() {
-  fw::EstimationTask* e = fw_.estimation();
-  if (e == nullptr) return Status::NotReady;
-  const EnvironmentModel env(sc_.env);
-  return configure_estimation(*e, fw_.board(), sc_, env);
-}
-
-Status SimOrbitInputs::install_tle(const est::Tle& /*tle*/, const char* line1, const char* line2) {
-  const std::string l1 = sc_.env.tle_line1, l2 = sc_.env.tle_line2;
-  sc_.env.tle_line1 = line1;
-  sc_.env.tle_line2 = line2;
-  Status s = Status::Fault;
-  try {
-    s = reconfigure();
-  } catch (const std::exception&) {
-    s = Status::Fault;  // the environment model refused the orbit
-  }
-  if (s != Status::Ok) {
-    sc_.env.tle_line1 = l1;
-    sc_.env.tle_line2 = l2;
-  }
-  return s;
-}
-
-// Board time 0 is UTC(at_us) − at_us; the estimation's epoch moves there (whole seconds).
-void SimOrbitInputs::set_utc(std::uint64_t unix_ms, TimeUs at_us) {
-  const std::uint64_t at_ms = static_cast<std::uint64_t>(at_us) / 1000U;
-  if (unix_ms < at_ms) return;
-  sc_.env.start_utc = iso_utc(jd_of_unix_ms(unix_ms - at_ms));
-  try {
-    (void)reconfigure();
-  } catch (const std::exception&) {
-  }
-}
 
 BusNodeConfig bus_node_config(const std::string& board, int address, csp::Version v) {
   const dict::NodeSpec* spec = nullptr;
@@ -103,8 +45,8 @@ BusNodeConfig bus_node_config(const std::string& board, int address, csp::Versio
   return c;
 }
 
-BusNode::BusNode(FirmwareNode& fw, hal::CanController& can, const BusNodeConfig& cfg, fw::OrbitInputs* orbit)
-    : fw_(fw), can_(can), cfg_(cfg), orbit_(orbit) {
+BusNode::BusNode(FirmwareNode& fw, hal::CanController& can, const BusNodeConfig& cfg)
+    : fw_(fw), can_(can), cfg_(cfg) {
   cfg_.node.root_key = cfg_.keys.has_root ? cfg_.keys.root.data() : nullptr;
 }
 
@@ -113,7 +55,7 @@ void BusNode::rebuild(TimeUs /*t_us*/) {
   boots_seen_ = fw_.boots();
   fw::ModeCore* core = fw_.mode_core();
   if (core == nullptr) return;
-  node_.emplace(can_, *core, cfg_.node, cfg_.ident, orbit_);
+  node_.emplace(can_, *core, cfg_.node, cfg_.ident, fw_.orbit_inputs());  // ADCS2's application, ADCS1: none
   status_ = node_->init() == Status::InvalidArgument ? Status::InvalidArgument : Status::Ok;
   if (ok(status_) && cfg_.keys.session_id != 0U) status_ = node_->provision_key(cfg_.keys.session_id, cfg_.keys.session.data());
   node_->set_app_counters(fw_.app_counters());
@@ -156,7 +98,7 @@ node::Request BusNode::step(TimeUs t_us) {
   return node_->node().pending_request();
 }
 
-SimBus::SimBus(const std::string& spec, std::vector<std::unique_ptr<FirmwareNode>>& nodes, const Scenario& sc,
+SimBus::SimBus(const std::string& spec, std::vector<std::unique_ptr<FirmwareNode>>& nodes, const Scenario& /*sc*/,
                const BusKeys& keys)
     : nodes_(nodes), spec_(spec) {
   for (auto& n : nodes_) {
@@ -165,12 +107,7 @@ SimBus::SimBus(const std::string& spec, std::vector<std::unique_ptr<FirmwareNode
     if (!be) throw std::runtime_error("cannot open bus '" + spec + "': " + err);
     BusNodeConfig cfg = bus_node_config(n->name(), -1, csp::Version::V2);
     cfg.keys = keys;
-    fw::OrbitInputs* orbit = nullptr;
-    if (n->estimation() != nullptr) {
-      orbits_.push_back(std::make_unique<SimOrbitInputs>(*n, sc));
-      orbit = orbits_.back().get();
-    }
-    bus_nodes_.push_back(std::make_unique<BusNode>(*n, *be, cfg, orbit));
+    bus_nodes_.push_back(std::make_unique<BusNode>(*n, *be, cfg));
     backends_.push_back(std::move(be));
   }
 }

@@ -7,8 +7,11 @@
 // physics). Host code.
 //
 // A reset of the board destroys the application; the node is built again at the next step
-// on the fresh ModeCore (reassembly state, SAMPLE and the RAM TLE are lost, the EEPROM and the
-// ring log in the board's external flash survive), as on the hardware.
+// on the fresh ModeCore (reassembly state and SAMPLE are lost, the EEPROM — with the TLE of
+// ADCS_TLE — and the ring log in the board's external flash survive), as on the hardware.
+// ADCS_TLE and TIME_SYNC reach ADCS2's estimator through the application's own
+// fw::OrbitInputs (FirmwareNode::orbit_inputs), the flight path; a CSP reboot/shutdown is
+// recorded as commanded in the boot record before the reset (NodeCore).
 #pragma once
 #include <chrono>
 #include <cstdint>
@@ -40,28 +43,13 @@ struct BusNodeConfig {
   bool ring_log = true;        //!< one-orbit ring log in the board's external flash (H.2.4)
 };
 
-/// ADCS2's orbit and clock inputs in the simulator: an uploaded TLE or a TIME_SYNC
-/// reconfigures the board's EstimationTask (configure_estimation with the scenario's sensors
-/// and the uploaded lines / the synced epoch). The filter restarts from its Wahba init.
-class SimOrbitInputs final : public fw::OrbitInputs {  // NOLINT(cppcoreguidelines-virtual-class-destructor)
- public:
-  SimOrbitInputs(FirmwareNode& fw, const Scenario& sc);
-  Status install_tle(const est::Tle& tle, const char* line1, const char* line2) override;
-  void set_utc(std::uint64_t unix_ms, TimeUs at_us) override;
-
- private:
-  Status reconfigure();
-  FirmwareNode& fw_;
-  Scenario sc_;  //!< the scenario with the uploaded TLE and the synced start epoch
-};
-
 /// Build the NodeConfig/IdentInfo of a dictionary board ("adcs1"/"adcs2"); address < 0: the
 /// dictionary's. Throws std::invalid_argument for a board the dictionary does not have.
 BusNodeConfig bus_node_config(const std::string& board, int address, csp::Version v);
 
 class BusNode {
  public:
-  BusNode(FirmwareNode& fw, hal::CanController& can, const BusNodeConfig& cfg, fw::OrbitInputs* orbit = nullptr);
+  BusNode(FirmwareNode& fw, hal::CanController& can, const BusNodeConfig& cfg);
   /// After the board's poll at t_us: (re)build the node after a boot, feed the application's
   /// rate and log inputs, serve the bus. Returns the reboot/shutdown request of this pass.
   node::Request step(TimeUs t_us);
@@ -79,7 +67,6 @@ class BusNode {
   FirmwareNode& fw_;
   hal::CanController& can_;
   BusNodeConfig cfg_;
-  fw::OrbitInputs* orbit_;
   std::optional<node::AppNode> node_;
   std::uint32_t boots_seen_ = 0;
   Status status_ = Status::Ok;
@@ -103,7 +90,6 @@ class SimBus {
  private:
   std::vector<std::unique_ptr<FirmwareNode>>& nodes_;
   std::vector<std::unique_ptr<hal::CanBackend>> backends_;
-  std::vector<std::unique_ptr<SimOrbitInputs>> orbits_;
   std::vector<std::unique_ptr<BusNode>> bus_nodes_;
   std::string spec_;
 };

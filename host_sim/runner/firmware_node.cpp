@@ -45,6 +45,7 @@ const char* reset_name(modes::ResetCause c) {
     case modes::ResetCause::Software: return "software";
     case modes::ResetCause::External: return "external";
     case modes::ResetCause::Unknown: return "unknown";
+    case modes::ResetCause::Commanded: return "commanded";
   }
   return "?";
 }
@@ -97,6 +98,21 @@ class Node final : public FirmwareNode {
   fw::ModeCore* mode_core() override { return app_ ? &app_->modes() : nullptr; }
   fw::EstimationTask* estimation() override {  // issue G (ADCS2 only; lost at a reset)
     if constexpr (std::is_same_v<App, fw::Adcs2App>) return app_ ? &app_->estimation() : nullptr;
+    return nullptr;
+  }
+  Status set_estimation(const fw::EstimationConfig& base) override {
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) {
+      est_line1_ = base.tle_line1 != nullptr ? base.tle_line1 : "";
+      est_line2_ = base.tle_line2 != nullptr ? base.tle_line2 : "";
+      est_base_ = base;
+      est_base_->tle_line1 = est_line1_.empty() ? nullptr : est_line1_.c_str();
+      est_base_->tle_line2 = est_line2_.empty() ? nullptr : est_line2_.c_str();
+      return app_ ? app_->set_estimation_config(*est_base_, &board_.adc(), true) : Status::Ok;
+    }
+    return Status::Ok;
+  }
+  fw::OrbitInputs* orbit_inputs() override {
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) return app_ ? &app_->orbit_inputs() : nullptr;
     return nullptr;
   }
   const fw::PointingTask* pointing() const override {  // issue H (ADCS2 only)
@@ -167,6 +183,10 @@ class Node final : public FirmwareNode {
     app_->set_detumble_enabled(opt_.detumble_enabled);
     if (!ok(app_->init())) throw std::runtime_error(std::string(name_) + ": init failed");
     if (preset_ != BdotPreset::kDesigned || wc_rad_s_ > 0.0) apply_bdot();
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) {
+      // A refused set-up leaves the estimator unconfigured (telemetry NotConfigured).
+      if (est_base_) (void)app_->set_estimation_config(*est_base_, &board_.adc(), true);
+    }
     drain();
   }
 
@@ -221,6 +241,8 @@ class Node final : public FirmwareNode {
   std::uint32_t resets_ = 0;
   std::uint32_t boots_ = 0;
   modes::RateInput bench_rate_{};
+  std::optional<fw::EstimationConfig> est_base_;  //!< set_estimation (ADCS2), lines in est_line*_
+  std::string est_line1_, est_line2_;
   std::vector<ModeTransition> timeline_;
   std::vector<FdiRecord> fdi_;
 };

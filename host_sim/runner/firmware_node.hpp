@@ -24,6 +24,7 @@
 #include "firmware/adcs2/estimation_task.hpp"
 #include "firmware/adcs2/pointing_task.hpp"
 #include "firmware/common/mode_core.hpp"
+#include "firmware/common/orbit_inputs.hpp"
 #include "host_sim/devices/device_truth.hpp"
 #include "host_sim/devices/sim_actuators.hpp"
 #include "host_sim/devices/sim_board.hpp"
@@ -69,6 +70,16 @@ class FirmwareNode {
   virtual fw::ModeCore* mode_core() = 0;
   /// ADCS2 attitude estimation task (issue G); nullptr on ADCS1 or while unpowered.
   virtual fw::EstimationTask* estimation() { return nullptr; }
+  /// ADCS2: the estimator's set-up from the scenario (sensors, tuning, the start epoch as the
+  /// time reference, the scenario's TLE as the default orbit), handed to the application at
+  /// once and again at every boot (fw::Adcs2App::set_estimation_config: a TLE stored by
+  /// ADCS_TLE wins over the default, so a reset keeps the uploaded orbit). The simulator gives
+  /// the time at every boot, as a time source would; flight has to TIME_SYNC after a reset.
+  /// Returns the application's status (ADCS1: Ok, nothing to do).
+  virtual Status set_estimation(const fw::EstimationConfig& /*base*/) { return Status::Ok; }
+  /// ADCS2's orbit and clock inputs (the application: ADCS_TLE, TIME_SYNC); nullptr on ADCS1
+  /// or while unpowered. Rebuilt at every boot, like the application.
+  virtual fw::OrbitInputs* orbit_inputs() { return nullptr; }
   /// ADCS2 pointing task (issue H); nullptr on ADCS1 or while unpowered.
   virtual const fw::PointingTask* pointing() const { return nullptr; }
   /// Transitions and resets since the start of the run, oldest first.

@@ -252,8 +252,8 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   CommandSchedule commands(sc.commands);  // issue H: [[commands]] at t_s
   PointingMetrics pointing;  // issue H: true attitude vs the ADCS2 reference in POINTING
   for (auto& n : nodes)
-    if (fw::EstimationTask* e = n->estimation())
-      if (!ok(configure_estimation(*e, n->board(), sc, envm))) throw std::runtime_error("estimation: TLE refused");
+    if (n->estimation() != nullptr)
+      if (!ok(n->set_estimation(estimation_config(sc, envm)))) throw std::runtime_error("estimation: TLE refused");
 
   std::unique_ptr<SimBus> bus = open_bus(opt, nodes, sc);
   std::unique_ptr<CsvLog> log;

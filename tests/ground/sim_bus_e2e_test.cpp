@@ -5,6 +5,9 @@
 // each mode change in telemetry of the same application, and the board clock advancing with
 // the simulated time (not the wall clock). Reference: the scenario (start mode, board), Table
 // H.1 source states; no timing is asserted (bounded retries only).
+// ADCS_TLE through the flight path: the uploaded TLE (tests/support/tle_fixture.hpp B, epoch
+// day 280.5) is in telemetry, a signed CSP reboot resets the simulated board, and the next boot
+// reports reset cause 6 (commanded), boot count + 1 and the same TLE epoch (from the EEPROM).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,12 +16,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "tests/ground/test_bus.hpp"
+#include "tests/support/tle_fixture.hpp"
 
 namespace {
 
@@ -91,6 +96,31 @@ TEST_F(SimBusE2e, GroundCommandsTheSimulatedBoard) {
   const Out bad = ground("send adcs2 TEST");
   EXPECT_EQ(bad.rc, 1);
   EXPECT_NE(bad.out.find("state DETUMBLE"), std::string::npos) << bad.out;
+}
+
+TEST_F(SimBusE2e, UploadedTleSurvivesACommandedReboot) {
+  const std::string tle = out_ + ".tle";
+  {
+    std::ofstream f(tle);
+    f << adcs::test::kTleB1 << "\n" << adcs::test::kTleB2 << "\n";
+  }
+  const Out u = ground("tle-upload adcs2 " + tle);
+  std::remove(tle.c_str());
+  ASSERT_EQ(u.rc, 0) << u.out;
+  const nlohmann::json w0 = watch();
+  EXPECT_EQ(w0["tle_epoch_day_x1e3"], 280500);
+  const int boots = w0["boot_count"].get<int>();
+  ASSERT_EQ(ground("reboot adcs2").rc, 0);
+  nlohmann::json w1;
+  for (int k = 0; k < 50; ++k) {  // bounded: the node is rebuilt at the next simulated step
+    w1 = watch();
+    if (w1.is_object() && w1["boot_count"].get<int>() == boots + 1) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(w1.is_object());
+  EXPECT_EQ(w1["boot_count"], boots + 1);
+  EXPECT_EQ(w1["reset_cause"], 6) << "modes::ResetCause::Commanded";
+  EXPECT_EQ(w1["tle_epoch_day_x1e3"], 280500) << "the TLE came back from the EEPROM";
 }
 
 }  // namespace

@@ -501,6 +501,67 @@ TEST(ModeMachine, CommandedPowerOffIsNotAShortBoot) {
   EXPECT_EQ(h.stored.boot_elapsed_s, 20U) << "power_off persists the exact elapsed time";
 }
 
+// Reset-storm policy (docs/MODES.md): 2·storm_resets reboots, each 30 s after the last one (all
+// inside storm_min_uptime_s): recorded as commanded before the reset -> never a short boot,
+// reported as ResetCause::Commanded, no hold; the same number of watchdog resets -> hold after
+// storm_resets of them. Through the parameter store (the record is what the next boot reads).
+TEST(ModeMachine, CommandedRebootsAreNotShortBootsWatchdogResetsAre) {
+  for (const bool commanded : {true, false}) {
+    Harness h;
+    h.use_store();
+    h.in.diag = DiagResult::Pass;
+    h.boot();
+    h.run_ms(kStep_ms);
+    ASSERT_TRUE(h.cmd(Mode::Detumble).accepted);
+    h.run_ms(400ULL * 1000);  // a long first boot
+    const int n = 2 * h.m.config().storm_resets;
+    int held_at = 0;
+    for (int k = 1; k <= n && held_at == 0; ++k) {
+      if (commanded) {
+        h.m.prepare_commanded_reset(h.t);
+        EXPECT_TRUE(h.m.persist_due());
+        h.save();
+        ASSERT_FALSE(h.m.persist_due()) << "recorded before the reset";
+      }
+      h.t = 0;
+      h.in.diag = DiagResult::Pending;
+      h.boot(commanded ? ResetCause::Software : ResetCause::Watchdog);
+      EXPECT_EQ(h.stored.last_reset_cause,
+                static_cast<std::uint8_t>(commanded ? ResetCause::Commanded : ResetCause::Watchdog));
+      EXPECT_EQ(h.stored.commanded_reset, 0) << "consumed at power-on";
+      h.in.diag = DiagResult::Pass;
+      h.run_ms(30ULL * 1000);  // each boot is short
+      if (h.m.storm_hold()) held_at = k;
+    }
+    if (commanded) {
+      EXPECT_EQ(held_at, 0) << n << " commanded reboots 30 s apart";
+      EXPECT_EQ(h.stored.short_boot_streak, 0);
+      EXPECT_EQ(h.m.mode(), Mode::Detumble);
+    } else {
+      EXPECT_EQ(held_at, h.m.config().storm_resets + 1) << "hold on the boot after storm_resets short ones";
+      EXPECT_EQ(h.m.mode(), Mode::Idle);
+      EXPECT_FALSE(h.m.actuators_allowed());
+    }
+  }
+}
+
+// A commanded reset recorded, but the hardware then reports a watchdog (the MCU hung on the
+// way) or a brown-out: believed uncommanded, counted as a short boot.
+TEST(ModeMachine, RecordedCommandIsOverruledByWatchdogOrBrownout) {
+  for (const ResetCause hw : {ResetCause::Watchdog, ResetCause::Brownout}) {
+    Harness h;
+    h.in.diag = DiagResult::Pass;
+    h.boot();
+    h.run_ms(30ULL * 1000);
+    h.m.prepare_commanded_reset(h.t);
+    h.save();
+    h.t = 0;
+    h.boot(hw);
+    EXPECT_EQ(h.stored.last_reset_cause, static_cast<std::uint8_t>(hw));
+    EXPECT_EQ(h.stored.short_boot_streak, 1);
+  }
+}
+
 TEST(EventQueue, BoundedDropsOldest) {
   EventQueue<int, 4> q;
   for (int i = 0; i < 10; ++i) q.push(i);

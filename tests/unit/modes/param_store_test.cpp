@@ -12,6 +12,8 @@
 
 #include "modes/adcs_params.hpp"
 #include "modes/crc32.hpp"
+#include "estimation/sgp4/tle.hpp"
+#include "tests/support/tle_fixture.hpp"
 #include "tests/support/verify.hpp"
 #include "tests/unit/modes/fake_eeprom.hpp"
 
@@ -129,7 +131,7 @@ TEST(ParamStore, WritePersistsAndSecretIsNotPublic) {
 }
 
 TEST(ParamStore, LayoutMustFit) {
-  FakeEeprom e(64, 17);  // needs 18 pages
+  FakeEeprom e(64, 26);  // needs 27 pages (the TLE record: three copies of 152 B, 3 pages each)
   ParamStore s(e, adcs_record_specs(), kRecCount);
   EXPECT_EQ(s.init(), Status::NoResource);
 }
@@ -361,6 +363,61 @@ TEST(ParamStore, PowerCutAtEveryPageWriteKeepsOldOrNew) {
   EXPECT_GT(took_new, 0);
   std::printf("power cuts: %ld cases, %ld read the new value, %ld wrong\n", cases, took_new, bad);
   adcs::test::report("F.store.torn_write_wrong_values", static_cast<double>(bad), "", "0 (old or new)", bad == 0);
+}
+
+// ADCS_TLE record (kRecTle, 138 B: three pages per copy): a power cut at every page write and
+// at every byte of that page (0..63) while TLE B replaces TLE A -> after the reboot the record
+// is A or B, both copies of the others intact, and what is read parses strictly.
+TEST(ParamStore, TornTleUpdateLeavesOldOrNewTle) {
+  const auto a = adcs::test::tle_bytes(adcs::test::kTleA1, adcs::test::kTleA2);
+  const auto b = adcs::test::tle_bytes(adcs::test::kTleB1, adcs::test::kTleB2);
+  FakeEeprom e;
+  ParamStore s(e, adcs_record_specs(), kRecCount);
+  ASSERT_EQ(s.init(), Status::Ok);
+  ASSERT_EQ(s.write(kRecTle, a.data(), a.size()), Status::Ok);
+  const Bytes image = e.raw();  // TLE A stored
+  const std::uint64_t w0 = e.writes();
+  ASSERT_EQ(s.write(kRecTle, b.data(), b.size()), Status::Ok);
+  const std::uint64_t writes = e.writes() - w0;
+  ASSERT_EQ(writes, 9U) << "3 copies x 3 pages";
+  long cases = 0, old_tle = 0, new_tle = 0, bad = 0;
+  for (std::uint64_t j = 0; j < writes; ++j) {
+    for (std::size_t cut = 0; cut < 64; ++cut) {
+      FakeEeprom f;
+      f.raw() = image;
+      {
+        ParamStore w(f, adcs_record_specs(), kRecCount);
+        ASSERT_EQ(w.init(), Status::Ok);
+        f.arm_cut(static_cast<std::size_t>(j), cut);
+        EXPECT_EQ(w.write(kRecTle, b.data(), b.size()), Status::Io);
+      }
+      f.revive();
+      ParamStore r(f, adcs_record_specs(), kRecCount);
+      ASSERT_EQ(r.init(), Status::Ok);
+      ++cases;
+      TleRecord t;
+      ASSERT_EQ(r.read(kRecTle, t.lines, sizeof t.lines), Status::Ok);
+      const bool is_a = std::memcmp(t.lines, a.data(), a.size()) == 0;
+      const bool is_b = std::memcmp(t.lines, b.data(), b.size()) == 0;
+      old_tle += is_a ? 1 : 0;
+      new_tle += is_b ? 1 : 0;
+      char l1[70] = {}, l2[70] = {};
+      std::memcpy(l1, t.lines, 69);
+      std::memcpy(l2, t.lines + 69, 69);
+      est::Tle parsed;
+      if ((!is_a && !is_b) || !t.present() || !est::parse_tle(l1, l2, parsed).ok()) ++bad;
+      Vote v;
+      std::uint8_t out[kMaxRecordSize];
+      ASSERT_EQ(r.vote(kRecTle, v, out), Status::Ok);
+      EXPECT_EQ(v.good_mask, 0x7) << "init repaired the torn copy";
+      EXPECT_EQ(r.state(kRecConfig), RecordState::Ok);
+    }
+  }
+  EXPECT_EQ(cases, 9 * 64);
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(old_tle, 0);
+  EXPECT_GT(new_tle, 0);
+  std::printf("torn TLE updates: %ld cuts, %ld old TLE, %ld updated TLE, %ld wrong\n", cases, old_tle, new_tle, bad);
 }
 
 TEST(ParamStore, BootRecordThroughModeMachine) {
