@@ -66,7 +66,7 @@ inline constexpr const char* kTelemetryHelp[] = {
     "Session key id in use (0: no key: every mutating command refused). The key itself is never telemetered.",
     "Low 32 bits of the last accepted sequence number (ground counter resynchronisation).",
     "Power-ons since deployment (persisted).",
-    "Reset cause of this boot (modes::ResetCause: 0 power-on, 1 brown-out, 2 watchdog, 3 software, 4 external, 5 unknown).",
+    "Reset cause of this boot (modes::ResetCause: 0 power-on, 1 brown-out, 2 watchdog, 3 software, 4 external, 5 unknown, 6 commanded: an authenticated reboot/shutdown recorded in the boot record before the reset, docs/MODES.md).",
     "Board uptime at the verdict of the last DIAGNOSTICS run of this boot (0: none yet). docs/MODES.md DIAGNOSTICS.",
     "Verdict of the last DIAGNOSTICS (modes::DiagResult: 0 none yet, 1 pass, 2 recovered (a unit failed, a working set remains), 3 no working set: actuators prohibited).",
     "Magnetometer units at the last DIAGNOSTICS: bits 0-3 unit 0, bits 4-7 unit 1 (modes::SensorFault: 0 ok, 1 bus, 2 stuck, 3 noisy, 4 out of range).",

@@ -10,7 +10,7 @@
 namespace adcs::dict {
 
 /// CRC-32 (zlib) of the canonical JSON of dictionary/adcs.json; CMP ident reports it.
-inline constexpr std::uint32_t kDictionaryHash = 0x267AF6A6u;
+inline constexpr std::uint32_t kDictionaryHash = 0x503D3578u;
 
 inline constexpr std::uint8_t kTelecommandPort = 10;
 inline constexpr std::uint8_t kParameterPort = 11;
