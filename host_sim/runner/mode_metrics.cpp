@@ -61,6 +61,10 @@ void ModeMetrics::write_board(nlohmann::ordered_json& fw, const FirmwareNode& n)
   if (const fw::ModeCore* c = n.mode_core()) {
     fw["boot_count"] = c->persist().boot_count;
     fw["last_reset_cause"] = c->persist().last_reset_cause;
+    const fw::DiagReport& d = c->diag_report();  // the last DIAGNOSTICS result table (telemetry diag_*)
+    fw["diagnostics"] = {{"t_s", d.t_s},           {"result", d.result},   {"mag", d.mag},
+                         {"coil_pass", d.coil_pass}, {"coil_fail", d.coil_fail}, {"gyro", d.gyro},
+                         {"sun", d.sun},           {"gyro_faults", c->supervisor().gyro_failed()}};
   }
 }
 
