@@ -179,6 +179,7 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
     app->arb_.release();  // coils were just switched off by the zero-mask apply
   }
   const DetumbleTelemetry& tm = app->chain_.telemetry();
+  if (estimator_runs(d, app->modes_.mode())) app->est_.sample_dipole(tm);  // actuation into the UKF (issue H)
   app->modes_.step(now_us, tm.detumbled && tm.detumbled_valid, app->rate());
 }
 

@@ -54,6 +54,8 @@ Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
   igrf_day_ = -1.0;
   gyro_sum_.setZero();
   gyro_n_ = 0;
+  dipole_sum_uAm2_.setZero();
+  dipole_n_ = 0;
   configured_ = true;
   tm_.state = EstState::WaitingInit;
   return Status::Ok;
@@ -197,6 +199,12 @@ void EstimationTask::measure_sun(TimeUs now_us) {
   tm_.sun_flag = std::uint8_t(sun_.value.flag);
 }
 
+void EstimationTask::sample_dipole(const DetumbleTelemetry& tm) {
+  if (dipole_n_ >= 1000) return;  // bounded: steps are 1 s (10 periods); a stall keeps the mean
+  dipole_sum_uAm2_ += math::Vec3f(float(tm.m_avg_B_uAm2[0]), float(tm.m_avg_B_uAm2[1]), float(tm.m_avg_B_uAm2[2]));
+  ++dipole_n_;
+}
+
 void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   if (!configured_) return;
   ++tm_.steps;
@@ -213,6 +221,9 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   const math::Vec3f gyro = gyro_ok ? math::Vec3f(gyro_sum_ / float(gyro_n_)) : math::Vec3f(math::Vec3f::Zero());
   gyro_sum_.setZero();
   gyro_n_ = 0;
+  const math::Vec3f dipole_B = dipole_n_ > 0 ? math::Vec3f(dipole_sum_uAm2_ * (1e-6f / float(dipole_n_))) : math::Vec3f(math::Vec3f::Zero());
+  dipole_sum_uAm2_.setZero();
+  dipole_n_ = 0;
   const bool sun_ok = sun_.valid && !eclipse_;
   if (!ukf_.initialised()) {
     // Table 6.1 step 0.1: SVD Wahba with the seed weights σ⁻² (§6.2.2), only when trusted.
@@ -237,6 +248,7 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   if (cfg_.sun_geometry_r && sun_.value.var_B.maxCoeff() > 0.0f) in.sun_var_B = sun_.value.var_B.cwiseMax(cfg_.sun_var_floor);
   in.mag_B_nT = b_B_nT; in.mag_N_nT = b_N_nT_; in.mag_fresh = mag_fresh;
   in.omega_meas_B = gyro; in.gyro_fresh = gyro_ok;
+  in.dipole_B = dipole_B;  // the coils' torque on the dynamics model (issue H)
   const Status s = ukf_.step(in);
   const auto& e = ukf_.output();
   out_.value.q_BN = e.value.q_BN;

@@ -39,6 +39,14 @@ inline est::sun::SixFaceConfig no_unit_norm_fix() {
   return c;
 }
 
+inline math::Mat3f table_b2_inertia_B() {
+  math::Mat3f j;
+  j << 2.199765e-3f, -4.31368e-7f, -1.08287e-5f,
+       -4.31368e-7f, 2.199208e-3f, -1.98769e-5f,
+       -1.08287e-5f, -1.98769e-5f, 1.701027e-3f;
+  return j;
+}
+
 struct EstimationConfig {
   const char* tle_line1 = nullptr;        //!< NUL-terminated TLE (copied into the Tle at configure)
   const char* tle_line2 = nullptr;
@@ -53,9 +61,11 @@ struct EstimationConfig {
   //! (0.1 → 0.3 in the sim, 10° errors; docs/SUNSENSOR_RATE.md inconsistency 3).
   est::sun::SixFaceConfig six_face = no_unit_norm_fix();
   math::Vec3f magnet_B = math::Vec3f(0.0f, 0.0f, -0.003f);  //!< [A m^2] permanent magnet (Table 3.6)
-  //! [kg m^2] onboard inertia in B (seed 001 Table B.2 principal values rotated by ^c q;
-  //! the filter runs in B, use_crf = false).
-  math::Mat3f inertia_B = math::Vec3f(0.0017f, 0.0022f, 0.0022f).asDiagonal();
+  //! [kg m^2] onboard inertia in B: seed 001 Table B.2 principal values (0.0017, 0.0022,
+  //! 0.0022) in C rotated by ^c q = (0.6991, −0.0207, 0.7147, −0.0073) (≈ 90° about y, so the
+  //! minor axis is z_B): J_B = dcm_CBᵀ diag(J_C) dcm_CB (numpy; the simulator's body is the
+  //! same rotation, host_sim/truth/spacecraft_config.cpp). The filter runs in B (use_crf false).
+  math::Mat3f inertia_B = table_b2_inertia_B();
   int gyro_samples_per_step = 10;         //!< 10 Hz gyro into the 1 Hz filter
   //! [rad] sun-vector 1σ for the UKF R (per unit-vector axis). The seed's 3.3° (§6.3.3) is
   //! the photodiode noise; the six-face rule's 85° cut and the albedo residual add biased
@@ -138,6 +148,9 @@ class EstimationTask {
   bool gyro_usable() const { return gyro_usable_; }
   /// One sun-panel read now (DIAGNOSTICS sensor check); invalid when not configured.
   Stamped<drivers::SunPanelsSample> read_sun_panels(TimeUs now_us) { return sun_panels_.read(now_us); }
+  /// 10 Hz, after the control period: the coil dipole it realised (m_avg_B_uAm2) into the
+  /// step's mean, the UKF's actuation input (UkfInput::dipole_B).
+  void sample_dipole(const DetumbleTelemetry& tm);
   /// 1 Hz: models, measurements, Wahba/UKF. mag: the voted field of this period.
   void step(TimeUs now_us, const DetumbleTelemetry& mag);
 
@@ -170,6 +183,8 @@ class EstimationTask {
   int gyro_n_ = 0;
   Stamped<drivers::GyroSample> last_gyro_{};
   bool gyro_usable_ = true;
+  math::Vec3f dipole_sum_uAm2_ = math::Vec3f::Zero();
+  int dipole_n_ = 0;
   math::Vec3f sun_N_ = math::Vec3f::UnitX(), b_N_nT_ = math::Vec3f::Zero();
   math::Vec3f r_N_km_ = math::Vec3f::Zero();
   math::Vec3f v_N_km_s_ = math::Vec3f::Zero();

@@ -64,6 +64,14 @@ class Node final : public FirmwareNode {
     wc_rad_s_ = wc_rad_s;
     apply_bdot();
   }
+  /// Scenario firmware.pointing_kp / pointing_kd (> 0 replaces the designed gain; ADCS2),
+  /// kept and applied again at every boot.
+  void configure_pointing(double kp, double kd, const std::optional<math::Vec3d>& ki_B) {
+    kp_ = kp;
+    kd_ = kd;
+    ki_B_ = ki_B;
+    apply_pointing();
+  }
   const char* name() const override { return name_; }
   SimBoard& board() override { return board_; }
 
@@ -172,6 +180,17 @@ class Node final : public FirmwareNode {
     if (!ok(app_->configure_bdot(c))) throw std::invalid_argument(std::string(name_) + ": B-dot configuration refused");
   }
 
+  void apply_pointing() {
+    if constexpr (std::is_same_v<App, fw::Adcs2App>) {
+      if (kp_ <= 0.0 && kd_ <= 0.0 && !ki_B_) return;
+      control::pointing::PointingConfig c = control::pointing::PointingConfig::designed();
+      if (kp_ > 0.0) c.kp = static_cast<float>(kp_);
+      if (kd_ > 0.0) c.kd = static_cast<float>(kd_);
+      if (ki_B_) c.ki_B = ki_B_->cast<float>();
+      if (!ok(app_->pointing().configure(c))) throw std::invalid_argument(std::string(name_) + ": pointing gains refused");
+    }
+  }
+
   void boot(TimeUs t_us, modes::ResetCause cause) {
     board_.set_time_us(t_us);
     hang_until_us_ = 0;
@@ -183,6 +202,7 @@ class Node final : public FirmwareNode {
     app_->set_detumble_enabled(opt_.detumble_enabled);
     if (!ok(app_->init())) throw std::runtime_error(std::string(name_) + ": init failed");
     if (preset_ != BdotPreset::kDesigned || wc_rad_s_ > 0.0) apply_bdot();
+    apply_pointing();
     if constexpr (std::is_same_v<App, fw::Adcs2App>) {
       // A refused set-up leaves the estimator unconfigured (telemetry NotConfigured).
       if (est_base_) (void)app_->set_estimation_config(*est_base_, &board_.adc(), true);
@@ -234,6 +254,8 @@ class Node final : public FirmwareNode {
   fw::DetumbleTelemetry off_tm_{};
   BdotPreset preset_ = BdotPreset::kDesigned;
   double wc_rad_s_ = 0.0;
+  double kp_ = 0.0, kd_ = 0.0;  //!< pointing gain overrides (0: designed)
+  std::optional<math::Vec3d> ki_B_;
   TimeUs power_back_us_ = 0;
   TimeUs hang_until_us_ = 0;
   std::uint32_t cycles_before_ = 0;
@@ -252,6 +274,7 @@ std::unique_ptr<FirmwareNode> make(const char* name, double mW, const SimBoardCo
                                    const Scenario& s, const NodeOptions& o) {
   auto n = std::make_unique<Node<App>>(name, mW, cfg, act, o);
   n->configure_bdot(s.bdot_preset, s.bdot_wc_rad_s);
+  n->configure_pointing(s.pointing_kp, s.pointing_kd, s.pointing_ki_B);
   return n;
 }
 

@@ -152,6 +152,15 @@ void read_devices(TomlReader& r, Scenario& s) {
   else if (ctrl == "seed") s.bdot_preset = BdotPreset::kSeed;
   else r.fail("firmware.bdot", "expected \"designed\" or \"seed\"");
   s.bdot_wc_rad_s = r.number("firmware.bdot_wc_rad_s", 0.0);
+  s.pointing_kp = r.number("firmware.pointing_kp", 0.0);
+  s.pointing_kd = r.number("firmware.pointing_kd", 0.0);
+  if (r.has("firmware.pointing_ki_B")) {
+    s.pointing_ki_B = r.vec3("firmware.pointing_ki_B", math::Vec3d::Zero());
+    if (!(s.pointing_ki_B->minCoeff() >= 0.0 && s.pointing_ki_B->maxCoeff() <= 1e-6))
+      r.fail("firmware.pointing_ki_B", "each in [0, 1e-6] N m/(rad s)");
+  }
+  if (!(s.pointing_kp >= 0.0 && s.pointing_kp <= 1e-3)) r.fail("firmware.pointing_kp", "must be in [0, 1e-3] N m/rad (0: the designed gain)");
+  if (!(s.pointing_kd >= 0.0 && s.pointing_kd <= 1e-1)) r.fail("firmware.pointing_kd", "must be in [0, 0.1] N m s/rad (0: the designed gain)");
   s.albedo_compensation = r.string("firmware.albedo_compensation", s.albedo_compensation);
   if (s.albedo_compensation != "zonal" && s.albedo_compensation != "uniform" && s.albedo_compensation != "off")
     r.fail("firmware.albedo_compensation", "expected \"zonal\", \"uniform\" or \"off\"");

@@ -3,6 +3,7 @@
 // the dispersions; every unknown key is an error naming file, line and key.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,9 @@ struct Scenario {
   std::string start_mode = "detumble";  //!< firmware.start_mode: "detumble" (bench) | "boot" (cold boot, issue F)
   BdotPreset bdot_preset = BdotPreset::kDesigned;
   double bdot_wc_rad_s = 0.0;     //!< [rad/s] > 0 overrides the preset's SVF cutoff w_c
+  double pointing_kp = 0.0;       //!< [N m/rad] > 0 overrides PointingConfig::designed() k_p (ADCS2)
+  double pointing_kd = 0.0;       //!< [N m s/rad] > 0 overrides its k_d
+  std::optional<math::Vec3d> pointing_ki_B;  //!< [N m/(rad s)] set: overrides its per-axis k_i
   std::string albedo_compensation = "zonal";  //!< firmware.albedo_compensation: ADCS2 onboard albedo "zonal" | "uniform" (ρ 0.3) | "off"
   DetumbleScoring detumble;
   double adcs1_board_mW = 57.0;   //!< [mW] ADCS1 electronics, seed 001 Table H.9 "Standby"
