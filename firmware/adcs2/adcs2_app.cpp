@@ -147,7 +147,8 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
   auto* app = static_cast<Adcs2App*>(self);
   ++app->core_.counters().control_cycles;
   const ModeDecision d = app->modes_.decide();  // Table 3.11 for the present mode
-  app->gyro_and_diagnostics(now_us, estimator_runs(d, app->modes_.mode()));
+  const bool estimating = estimator_runs(d, app->modes_.mode());  // the mode changes only in modes_.step below
+  app->gyro_and_diagnostics(now_us, estimating);
   const bool point = pointing_drives(d);
   if (point) {
     const auto& m = app->point_.dipole();  // zero while the pointing task has no valid command
@@ -179,7 +180,7 @@ void Adcs2App::control_slot(void* self, TimeUs now_us) {
     app->arb_.release();  // coils were just switched off by the zero-mask apply
   }
   const DetumbleTelemetry& tm = app->chain_.telemetry();
-  if (estimator_runs(d, app->modes_.mode())) app->est_.sample_dipole(tm);  // actuation into the UKF (issue H)
+  if (estimating) app->est_.sample_dipole(tm);  // actuation into the UKF (issue H)
   app->modes_.step(now_us, tm.detumbled && tm.detumbled_valid, app->rate());
 }
 
