@@ -97,6 +97,7 @@ struct CycleCtx {
     const Result<est::JulianDate> jd = est::jd_from_calendar(d);
     if (!jd.ok()) return;
     c.utc_at_t0 = jd.value();
+    c.trust_sigma_rad = 10.0f;  // valid at once: the cycle measured with the albedo-compensated sun path
     if (!ok_(task.configure(c, &adc))) return;
     mag.b_B_nT[0] = 12000; mag.b_B_nT[1] = -20000; mag.b_B_nT[2] = 30000;
     mag.b_valid = true;

@@ -234,9 +234,10 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
     const est::UkfBiasMemory<float> mem = ukf_.bias_memory();
     if (gyro_ok && ok(ukf_.init_from_wahba(w, gyro, now_us, mem.valid ? &mem : nullptr))) {
       ++tm_.inits;
+      trusted_ = false;
       last_step_us_ = now_us;
     }
-    tm_.state = ukf_.initialised() ? EstState::Running : EstState::WaitingInit;
+    tm_.state = ukf_.initialised() ? EstState::Converging : EstState::WaitingInit;
     out_.valid = false;
     return;
   }
@@ -245,7 +246,12 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   in.dt_s = float(double(now_us - last_step_us_) * 1e-6);
   last_step_us_ = now_us;
   in.sun_B = sun_.value.s_B; in.sun_N = sun_N_; in.sun_fresh = sun_.valid; in.eclipse = eclipse_;
-  if (cfg_.sun_geometry_r && sun_.value.var_B.maxCoeff() > 0.0f) in.sun_var_B = sun_.value.var_B.cwiseMax(cfg_.sun_var_floor);
+  if (cfg_.sun_geometry_r && sun_.value.var_B.maxCoeff() > 0.0f) {
+    in.sun_var_B = sun_.value.var_B.cwiseMax(cfg_.sun_var_floor);
+    for (int a = 0; a < 3; ++a) {
+      if (sun_.value.s_B[a] == 0.0f) in.sun_var_B[a] = cfg_.sun_dark_axis_var;  // cut axis
+    }
+  }
   in.mag_B_nT = b_B_nT; in.mag_N_nT = b_N_nT_; in.mag_fresh = mag_fresh;
   in.omega_meas_B = gyro; in.gyro_fresh = gyro_ok;
   in.dipole_B = dipole_B;  // the coils' torque on the dynamics model (issue H)
@@ -255,7 +261,8 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   out_.value.omega_BN_B = e.value.omega_BN_B;
   out_.value.sigma_att_rad = e.value.attitude_sigma_rad;  // full-angle σ = 2·√P_qq (half-angle state)
   out_.t_us = now_us;
-  out_.valid = e.valid;
+  if (e.valid && e.value.attitude_sigma_rad <= cfg_.trust_sigma_rad) trusted_ = true;
+  out_.valid = e.valid && trusted_;
   tm_.gyro_bias_B = e.value.gyro_bias_B;
   tm_.mag_bias_B_nT = e.value.mag_bias_B_nT;
   for (int i = 0; i < 9; ++i) tm_.residual[i] = e.value.residual[i];
@@ -263,7 +270,7 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   tm_.ukf_faults = e.value.faults;
   tm_.ukf_fault_count = e.value.fault_count;
   tm_.p_resets = e.value.p_reset_count;
-  tm_.state = ok(s) ? EstState::Running : EstState::Degraded;
+  tm_.state = !ok(s) ? EstState::Degraded : (trusted_ ? EstState::Running : EstState::Converging);
 }
 
 }  // namespace adcs::fw

@@ -76,6 +76,17 @@ struct EstimationConfig {
   //! sun_var_floor; false: the isotropic sun_sigma_rad.
   bool sun_geometry_r = true;
   float sun_var_floor = 1e-4f;            //!< [-] (0.57°)² floor per axis of the per-step sun R
+  //! [-] sun R of an SBRF axis without a lit face (its component set to 0 by the 85° cut):
+  //! the true value lies anywhere in (−lit_cos, lit_cos) and drifts slowly, so lit_cos²/3
+  //! per step lets the filter average an error of up to 5° that persists for tens of steps
+  //! (the sunlit peaks of 3.3–3.9° after eclipse exits, docs/ATTITUDE.md). 1.0 = no
+  //! information: the update uses the lit axes only.
+  float sun_dark_axis_var = 1.0f;
+  //! [rad] the estimate is flagged valid once the filter's own 1σ (largest axis, full angle)
+  //! has come below this after an initialisation (EstState::Converging until then), and stays
+  //! valid until the next initialisation: the Wahba start carries the uncorrected magnetometer
+  //! bias (8° in the seed conditions) until the rotation has made the bias observable.
+  float trust_sigma_rad = 0.0209f;        //!< 1.2°: seeds 1–7 of estimation.toml trusted at 118–124 s, max after ≤ 3.00°
   //! [-] P0 of the attitude error states (half-angle²): σ 5.7° half, 11° full, the Wahba
   //! initialisation error with an uncorrected 5 µT magnetometer bias (seed 1e-3: 3.6°)
   float p0_attitude = 1e-2f;
@@ -100,6 +111,7 @@ enum class EstState : std::uint8_t {
   WaitingInit,        //!< no trusted Wahba solution yet (eclipse, parallel vectors, no sensors)
   Running,            //!< filter running, estimate valid
   Degraded,           //!< filter running with a fault this step (see ukf faults)
+  Converging,         //!< filter running, 1σ not yet below trust_sigma_rad: estimate not valid
 };
 
 struct AttitudeEstimate {
@@ -192,6 +204,7 @@ class EstimationTask {
   math::Vec3f cell_n_B_[est::sun::kTiltedCells];
   hal::Adc* adc_ = nullptr;
   bool eclipse_ = false;
+  bool trusted_ = false;                   // 1σ came below trust_sigma_rad since the last init
   TimeUs last_mag_t_us_ = 0;
   TimeUs last_step_us_ = 0;
   Stamped<est::sun::SunVectorMeas> sun_{};

@@ -44,7 +44,7 @@ void AttitudeMetrics::trace(double t, const math::Quatd& q_BN, const math::Vec3d
   if (trace_ == nullptr) {
     trace_ = std::fopen(path, "w");
     if (trace_ == nullptr) return;
-    std::fputs("t,err_deg,illum,valid,sun_valid,sun_err_deg,n_lit,flag,sx,sy,sz,tx,ty,tz,r0,r1,r2,r3,r4,r5,sig_deg,ex,ey,ez\n", trace_);
+    std::fputs("t,err_deg,illum,valid,sun_valid,sun_err_deg,n_lit,flag,sx,sy,sz,tx,ty,tz,r0,r1,r2,r3,r4,r5,sig_deg,ex,ey,ez,bmx,bmy,bmz,bgx,bgy,bgz\n", trace_);
   }
   const auto& sun = est.sun_measurement();
   const math::Vec3d s = sun.value.s_B.cast<double>();
@@ -52,11 +52,13 @@ void AttitudeMetrics::trace(double t, const math::Quatd& q_BN, const math::Vec3d
   const double ae = o.valid ? kDeg * math::angle_between(o.value.q_BN.cast<double>(), q_BN) : -1.0;
   const auto& tm = est.telemetry();
   const math::Vec3d ev = math::to_rotation_vector(math::attitude_error(o.value.q_BN.cast<double>(), q_BN));
-  std::fprintf(trace_, "%.1f,%.4f,%.3f,%d,%d,%.4f,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f\n", t, ae,
+  std::fprintf(trace_, "%.1f,%.4f,%.3f,%d,%d,%.4f,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.0f,%.0f,%.0f,%.4f,%.4f,%.4f\n", t, ae,
                illumination, o.valid ? 1 : 0, sun.valid ? 1 : 0, se, sun.value.n_lit, int(sun.value.flag), s.x(), s.y(),
                s.z(), sun_B.x(), sun_B.y(), sun_B.z(), double(tm.residual[0]), double(tm.residual[1]),
                double(tm.residual[2]), double(tm.residual[3]), double(tm.residual[4]), double(tm.residual[5]),
-               kDeg * double(o.value.sigma_att_rad), kDeg * ev.x(), kDeg * ev.y(), kDeg * ev.z());
+               kDeg * double(o.value.sigma_att_rad), kDeg * ev.x(), kDeg * ev.y(), kDeg * ev.z(), double(tm.mag_bias_B_nT.x()),
+               double(tm.mag_bias_B_nT.y()), double(tm.mag_bias_B_nT.z()), kDeg * double(tm.gyro_bias_B.x()),
+               kDeg * double(tm.gyro_bias_B.y()), kDeg * double(tm.gyro_bias_B.z()));
 }
 
 fw::EstimationConfig estimation_config(const Scenario& sc, const EnvironmentModel& env) {
@@ -85,6 +87,7 @@ void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3
                                              sun.value.s_B.cast<double>().dot(sun_B)));
   }
   const auto& o = est.output();
+  if (init_t_ < 0.0 && last_tm_.inits > 0) init_t_ = t;
   trace(t, q_BN, sun_B, illumination, est);
   if (!o.valid) {
     last_bad_t_ = t;
@@ -110,6 +113,7 @@ void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3
 void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
   const bool conv = any_valid_ && !samples_.empty() && samples_.back().ang_deg < 5.0;
   j["convergence_time_s"] = conv ? nlohmann::ordered_json(last_bad_t_) : nlohmann::ordered_json(nullptr);
+  j["filter_init_s"] = init_t_ >= 0.0 ? nlohmann::ordered_json(init_t_) : nlohmann::ordered_json(nullptr);
   j["estimate_first_valid_s"] = any_valid_ ? nlohmann::ordered_json(first_valid_t_) : nlohmann::ordered_json(nullptr);
   std::vector<double> sunlit, eclipse, rate, w1, e_sun, e_ecl, sunlit300, eclipse300;
   for (const Sample& s : samples_) {

@@ -67,7 +67,8 @@ class AttitudeMetrics {
   std::vector<double> sun_err_deg_;
   double last_bad_t_ = 0.0;  // [s] last time the error was ≥ 5° (or no valid estimate)
   bool any_valid_ = false;
-  double first_valid_t_ = 0.0;  // [s] first valid estimate (the filter initialised)
+  double first_valid_t_ = 0.0;  // [s] first valid estimate (the filter trusts itself)
+  double init_t_ = -1.0;        // [s] first step with the filter initialised (Converging)
   std::size_t updates_ = 0, valid_ = 0;
   TimeUs last_est_us_ = 0;
   fw::EstimationTelemetry last_tm_{};

@@ -4,10 +4,8 @@
 // with its drivers, onboard SGP4/IGRF/Sun and the tuned UKF; metrics from
 // host_sim/runner/attitude_metrics (summary.json).
 // The goals (p95 ≤ 1.5° sunlit / ≤ 3° eclipse, max ≤ 3° / 6°, converged within 300 s)
-// are reported with report() and PASS/FAIL honestly; the eclipse and convergence goals are
-// asserted, the sunlit ones (not met: photodiode sun vector) as regression bounds, plus the
-// robustness items (no covariance reset, no UKF fault, biases recovered). Measured and the
-// open gap: docs/ATTITUDE.md "Closed loop".
+// are reported with report() and asserted, plus the robustness items (no covariance reset, no
+// UKF fault, biases recovered). Measured: docs/ATTITUDE.md "Closed loop" and "Session 5".
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -39,7 +37,7 @@ TEST(SimEstimation, SeedTable62ConditionsTwoOrbits) {
   const Json& a = j["attitude_error_deg"];
   const double s95 = num(a["sunlit"]["p95"]), smax = num(a["sunlit"]["max"]);
   const double e95 = num(a["eclipse"]["p95"]), emax = num(a["eclipse"]["max"]);
-  const double t_init = num(j["estimate_first_valid_s"]);
+  const double t_init = num(j["filter_init_s"]), t_valid = num(j["estimate_first_valid_s"]);
   const double t_conv = num(j["convergence_time_s"]);
   const double sun95 = num(j["sun_vector_error_deg"]["p95"]), rate95 = num(j["rate_error_deg_s"]["p95"]);
   const Json& e = j["estimation"];
@@ -51,27 +49,25 @@ TEST(SimEstimation, SeedTable62ConditionsTwoOrbits) {
   const double s3max = num(a3["sunlit"]["max"]), e3max = num(a3["eclipse"]["max"]);
   adcs::test::report("G.sim.attitude_sunlit_max_after_300s", s3max, "deg", "<= 3 deg", s3max <= 3.0);
   adcs::test::report("G.sim.attitude_eclipse_max_after_300s", e3max, "deg", "<= 6 deg", e3max <= 6.0);
-  adcs::test::report("G.sim.convergence_after_init", t_conv - t_init, "s", "<= 300 s", t_conv - t_init <= 300.0);
+  adcs::test::report("G.sim.convergence_time", t_conv, "s", "<= 300 s from the start", t_conv <= 300.0);
   adcs::test::report("G.sim.sun_vector_p95", sun95, "deg", "(photodiodes, albedo in truth)", true);
   adcs::test::report("G.sim.rate_error_p95", rate95, "deg/s", "(after convergence)", true);
-  // Goals met (measured seed 7: eclipse p95 2.34 / max 3.13°, converged 40 s after init;
-  // session 4 with the finer "grid" truth albedo and the zonal onboard ρ: 2.35 / 3.13°, 40 s):
+  // All goals met since session 5 (seed 7; docs/ATTITUDE.md "Session 5"): eclipse p95 2.36 /
+  // max 3.12°; sunlit p95 1.38° / max 2.30° (session 4: 1.40 / 4.68°, the decay from the 8°
+  // Wahba start and the eclipse-exit peaks of 3.27°) with the trust gate (filter initialised
+  // at 2 s, valid at 120 s when its 1σ came below 1.2°) and the cut sun axis left out of the
+  // update; converged (valid and below 5° for good) at 120 s.
   EXPECT_LE(e95, 3.0);
   EXPECT_LE(emax, 6.0);
-  EXPECT_LE(t_conv - t_init, 300.0);
-  EXPECT_LE(t_init, 60.0);
-  // Sunlit p95 goal met since the per-step sun R and the albedo unit-norm fix (session 3:
-  // seed 7 1.43°, seeds 1–4 1.31–1.49°; before 2.66°; session 4, "grid" truth albedo and the
-  // zonal onboard ρ: seed 7 1.40°, seeds 1–4 1.28–1.40°, with the uniform onboard ρ 1.62°).
-  // The max is not: it is the decay from 5° right after the convergence time (4.68°) and,
-  // after 300 s, the first samples after eclipse exit (3.25°, session 4 3.27°): regression
-  // bounds, measured + ~10 %. Sun vector p95 4.93° -> 4.13° (session 4).
+  EXPECT_LE(t_conv, 300.0);
+  EXPECT_LE(t_init, 5.0);
+  EXPECT_LE(t_valid, 200.0);
   EXPECT_LE(s95, 1.5);
-  EXPECT_LE(smax, 5.0);  // < 5° by the convergence definition
-  EXPECT_LE(s3max, 3.6);
+  EXPECT_LE(smax, 3.0);
+  EXPECT_LE(s3max, 3.0);
   EXPECT_LE(num(j["euler_error_max_deg"]["sunlit_after_1000s"]), 5.41);   // seed Table 6.2 last row
   EXPECT_LE(num(j["euler_error_max_deg"]["eclipse_after_1000s"]), 9.51);  // seed
-  EXPECT_LE(sun95, 5.7);
+  EXPECT_LE(sun95, 5.7);  // measured 4.13° (session 4)
   EXPECT_LE(rate95, 0.05);
   EXPECT_EQ(e["p_resets"].get<int>(), 0);
   EXPECT_EQ(e["ukf_fault_steps"].get<int>(), 0);

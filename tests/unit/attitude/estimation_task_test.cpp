@@ -110,7 +110,9 @@ TEST(EstimationTask, StaleTleGivesNoOrbit) {
 TEST(EstimationTask, RunsFiniteWithSensorsAndCountsGyroSamples) {
   fw::EstimationTask t;
   StaticAdc adc;
-  ASSERT_EQ(t.configure(config(2009, 10, 6, 20, 11), &adc), Status::Ok);  // sunlit (the sim scenario)
+  fw::EstimationConfig c = config(2009, 10, 6, 20, 11);  // sunlit (the sim scenario)
+  c.trust_sigma_rad = 1.0f;  // bookkeeping here; the trust gate has its own test
+  ASSERT_EQ(t.configure(c, &adc), Status::Ok);
   TimeUs now = 0;
   run_seconds(t, 30, now);
   ASSERT_FALSE(t.telemetry().eclipse);
@@ -126,6 +128,38 @@ TEST(EstimationTask, RunsFiniteWithSensorsAndCountsGyroSamples) {
   // Sun vector from the stand-in currents: direction (0.6, 0.5, 0.62) normalised.
   const math::Vec3f s = math::Vec3f(0.6f, 0.5f, 0.62f).normalized();
   EXPECT_GT(t.sun_measurement().value.s_B.dot(s), std::cos(0.05f));
+}
+
+// The estimate is flagged valid from the first step whose 1σ is at or below trust_sigma_rad
+// after the initialisation (EstState::Converging before), and stays valid (latched) after.
+TEST(EstimationTask, EstimateIsValidOnlyOnceTheFilterTrustsItself) {
+  fw::EstimationTask t;
+  StaticAdc adc;
+  const fw::EstimationConfig c = config(2009, 10, 6, 20, 11);
+  ASSERT_EQ(t.configure(c, &adc), Status::Ok);
+  TimeUs now = 0;
+  int first_valid = -1, converging_steps = 0;
+  float sigma_max_before = 0.0f, sigma_at_first = 0.0f;
+  for (int s = 0; s < 600; ++s) {
+    run_seconds(t, 1, now);
+    const auto& o = t.output();
+    if (t.telemetry().inits == 0) continue;
+    if (first_valid < 0 && !o.valid) {
+      EXPECT_EQ(t.telemetry().state, fw::EstState::Converging);
+      ++converging_steps;
+      sigma_max_before = std::fmax(sigma_max_before, o.value.sigma_att_rad);
+    } else if (first_valid < 0) {
+      first_valid = s;
+      sigma_at_first = o.value.sigma_att_rad;
+    } else {
+      EXPECT_TRUE(o.valid) << "at " << s << " s: valid is latched after the first trust";
+    }
+  }
+  ASSERT_GE(first_valid, 0) << "1σ never came below " << c.trust_sigma_rad << " rad";
+  EXPECT_GT(converging_steps, 0);  // the Wahba start's P0 (11° full angle) is above the 1.2° gate
+  EXPECT_GT(sigma_max_before, c.trust_sigma_rad);
+  EXPECT_LE(sigma_at_first, c.trust_sigma_rad);
+  EXPECT_EQ(t.telemetry().state, fw::EstState::Running);
 }
 
 TEST(EstimationTask, EclipseFromTheOnboardModelGatesTheSun) {
