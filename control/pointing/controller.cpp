@@ -106,7 +106,7 @@ PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,
   }
   // m = b × τ / |b|² with b in T: (b_uT × τ) / |b_uT|² · 1e6.
   const Vec3f m_des = in.b_B_uT.cross(out.tau_des_B) * (1.0e6F / b2);
-  Vec3f m = (m_des - cfg.m_pm_B) / cfg.duty;
+  Vec3f m = (m_des - cfg.m_pm_B - (in.m_res_B.allFinite() ? in.m_res_B : Vec3f(Vec3f::Zero()))) / cfg.duty;
   out.saturated_axes = scale_to_limits(m, cfg.m_max_B);
   out.m_B.value = m;
   out.m_B.valid = true;

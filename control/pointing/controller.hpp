@@ -7,7 +7,8 @@
 //           Table B.2 inertia makes nadir pointing pitch-unstable under τ_gg, J_x < J_z)
 //   m_des = b × τ_des / |b|²  (the torque m × b is then the part of τ_des ⊥ b;
 //           Lovera & Astolfi, Automatica 40 (2004) 1405, Eq. 7)
-//   m_coil = (m_des − m_pm_B) / duty  (cancels the permanent magnet, Table 3.6, and the
+//   m_coil = (m_des − m_pm_B − m_res_B) / duty  (cancels the permanent magnet, Table 3.6, the
+//           onboard residual-dipole estimate PointingInput::m_res_B when given, and the
 //           on-time average: the coils realise duty · m_coil over a period),
 //   then scaled by one factor so that |m_coil,i| ≤ m_max,i on every axis (the direction, hence
 //   the ⊥-b property, is kept).
@@ -47,6 +48,9 @@ struct PointingInput {
   Vec3f omega_BN_B = Vec3f::Zero();      //!< [rad/s] body rate estimate
   Vec3f b_B_uT = Vec3f::Zero();          //!< [uT] field in B (measured)
   Vec3f r_N_km = Vec3f::Zero();          //!< [km] position (gravity-gradient compensation)
+  //! [A m²] estimated residual dipole in B (est::ResidualDipoleRls via EstimationTask),
+  //! compensated with m_pm_B; zero when no converged estimate exists
+  Vec3f m_res_B = Vec3f::Zero();
   bool r_valid = false;                  //!< r_N_km usable; false: no τ_gg compensation
   TimeUs t_us = 0;                       //!< [us]
   bool valid = false;                    //!< attitude, rate and field usable
