@@ -22,7 +22,8 @@ def main():
     out = sys.argv[1]
     with open(os.path.join(out, "stats.json")) as f:
         st = json.load(f)
-    hists = {k: v for k, v in st["histograms"].items() if st["stats"][k]["max"] > st["stats"][k]["min"]}
+    hists = {k: v for k, v in st["histograms"].items()
+             if st["stats"][k]["max"] > st["stats"][k]["min"] and not k.endswith(".n")}
     names = sorted(hists)
     if names:
         cols = 3

@@ -29,19 +29,24 @@ std::string run_dir(const std::string& out, int i) {
 
 bool is_timing(const std::string& k) { return k == "wall_time_s" || k == "speed_factor" || k == "cpu_time_s"; }
 
-/// Numeric metrics of one summary, arrays flattened to name[i].
+/// Numeric metrics of one summary: arrays flattened to name[i], objects to name.key (nested
+/// blocks such as attitude_error_deg.sunlit.p95 or pointing_error_deg.eclipse.two_sigma).
+void add_metric(const std::string& name, const Json& v, int depth, std::map<std::string, double>& out,
+                std::vector<std::string>& order) {
+  if (v.is_number()) {
+    if (out.count(name) == 0) order.push_back(name);
+    out[name] = v.get<double>();
+  } else if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (v[i].is_number()) add_metric(name + "[" + std::to_string(i) + "]", v[i], depth, out, order);
+  } else if (v.is_object() && depth < 3) {
+    for (const auto& [k, x] : v.items()) add_metric(name + "." + k, x, depth + 1, out, order);
+  }
+}
+
 void numeric_metrics(const Json& s, std::map<std::string, double>& out, std::vector<std::string>& order) {
   for (const auto& [k, v] : s.items()) {
-    if (k == "run") continue;
-    auto add = [&](const std::string& name, double x) {
-      if (out.count(name) == 0) order.push_back(name);
-      out[name] = x;
-    };
-    if (v.is_number()) add(k, v.get<double>());
-    if (v.is_array()) {
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (v[i].is_number()) add(k + "[" + std::to_string(i) + "]", v[i].get<double>());
-    }
+    if (k != "run") add_metric(k, v, 0, out, order);
   }
 }
 

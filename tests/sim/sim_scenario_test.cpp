@@ -143,6 +143,21 @@ TEST(SimScenario, MonteCarloShardsMergeToTheSameStatistics) {
   EXPECT_EQ(total, runs);
 }
 
+// Nested summary blocks (attitude_error_deg.sunlit.p95, ...) are aggregated under dotted
+// names: the campaign's max equals the largest per-run value.
+TEST(SimScenario, MonteCarloAggregatesNestedMetrics) {
+  const std::string out = tmpdir("mc_nested");
+  const std::string est = kRoot + "/host_sim/scenarios/estimation.toml";
+  ASSERT_EQ(run(std::string(ADCS_MC_BIN) + " " + est + " --quiet --no-plots --duration 300 --runs 2 --jobs 2 --out " + out).status, 0);
+  const Json w = read_json(out + "/stats.json");
+  ASSERT_TRUE(w["stats"].contains("attitude_error_deg.sunlit.p95")) << w["stats"].dump();
+  double mx = 0.0;
+  for (const char* r : {"/runs/run_00000/summary.json", "/runs/run_00001/summary.json"})
+    mx = std::max(mx, read_json(out + r)["attitude_error_deg"]["sunlit"]["p95"].get<double>());
+  EXPECT_DOUBLE_EQ(w["stats"]["attitude_error_deg.sunlit.p95"]["max"].get<double>(), mx);
+  EXPECT_EQ(w["stats"]["attitude_error_deg.sunlit.p95"]["n"].get<int>(), 2);
+}
+
 // (d) scenario errors name the file, the line and the key; exit status 2.
 TEST(SimScenario, ErrorsNameFileLineAndKey) {
   const std::string dir = tmpdir("errors");
