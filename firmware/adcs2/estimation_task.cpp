@@ -52,6 +52,7 @@ Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
   adc_ = adc;
   est::sun::tilted_normals(cfg.tilted.tilt_rad, cell_n_B_);
   igrf_day_ = -1.0;
+  align_ = est::MagAlignment(cfg.mag_alignment_cfg);
   gyro_sum_.setZero();
   gyro_n_ = 0;
   dipole_sum_uAm2_.setZero();
@@ -216,7 +217,7 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   measure_sun(now_us);
   const bool mag_fresh = mag.b_valid && mag.b_t_us != last_mag_t_us_;
   if (mag_fresh) last_mag_t_us_ = mag.b_t_us;
-  const math::Vec3f b_B_nT(float(mag.b_B_nT[0]), float(mag.b_B_nT[1]), float(mag.b_B_nT[2]));
+  const math::Vec3f b_raw_nT(float(mag.b_B_nT[0]), float(mag.b_B_nT[1]), float(mag.b_B_nT[2]));
   const bool gyro_ok = gyro_n_ > 0;
   const math::Vec3f gyro = gyro_ok ? math::Vec3f(gyro_sum_ / float(gyro_n_)) : math::Vec3f(math::Vec3f::Zero());
   gyro_sum_.setZero();
@@ -225,6 +226,15 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   dipole_sum_uAm2_.setZero();
   dipole_n_ = 0;
   const bool sun_ok = sun_.valid && !eclipse_;
+  // Magnetometer alignment from the Sun–field angle: accurate samples only (three lit faces,
+  // the filter trusted, so its bias estimate has converged); the field corrected once valid.
+  if (cfg_.mag_alignment && trusted_ && sun_ok && mag_fresh && sun_.value.n_lit == 3) {
+    if (align_.add(b_raw_nT, tm_.mag_bias_B_nT, b_N_nT_, sun_.value.s_B, sun_N_)) align_.solve(now_us);
+  }
+  const math::Vec3f b_B_nT = align_.correct(b_raw_nT, tm_.mag_bias_B_nT);
+  tm_.mag_align_rad = align_.delta().value;
+  tm_.mag_align_valid = align_.delta().valid;
+  tm_.mag_align_samples = align_.samples();
   if (!ukf_.initialised()) {
     // Table 6.1 step 0.1: SVD Wahba with the seed weights σ⁻² (§6.2.2), only when trusted.
     est::VectorObservation<float> o[2];

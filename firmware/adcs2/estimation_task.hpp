@@ -23,6 +23,7 @@
 #include "drivers/gyro/analog_gyro.hpp"
 #include "drivers/sunsensor/sun_panels.hpp"
 #include "estimation/attitude/attitude_ukf.hpp"
+#include "estimation/attitude/mag_alignment.hpp"
 #include "estimation/igrf/igrf_model.hpp"
 #include "estimation/sgp4/sgp4.hpp"
 #include "estimation/sunsensor/albedo_onboard.hpp"
@@ -86,6 +87,11 @@ struct EstimationConfig {
   //! has come below this after an initialisation (EstState::Converging until then), and stays
   //! valid until the next initialisation: the Wahba start carries the uncorrected magnetometer
   //! bias (8° in the seed conditions) until the rotation has made the bias observable.
+  //! Onboard magnetometer alignment (estimation/attitude/mag_alignment.hpp) from the Sun–field
+  //! angle on samples with three lit faces once the filter is trusted; the field goes into
+  //! the filter corrected by it once valid.
+  bool mag_alignment = true;
+  est::MagAlignmentConfig mag_alignment_cfg{};
   float trust_sigma_rad = 0.0209f;        //!< 1.2°: seeds 1–7 of estimation.toml trusted at 118–124 s, max after ≤ 3.00°
   //! [-] P0 of the attitude error states (half-angle²): σ 5.7° half, 11° full, the Wahba
   //! initialisation error with an uncorrected 5 µT magnetometer bias (seed 1e-3: 3.6°)
@@ -130,6 +136,9 @@ struct EstimationTelemetry {
   std::uint32_t ukf_fault_count = 0, p_resets = 0;
   bool eclipse = false;                               //!< onboard model (illuminated fraction < 0.95)
   std::uint8_t sun_flag = 0;                          //!< est::sun::SunFlag of the last sun vector
+  math::Vec3f mag_align_rad = math::Vec3f::Zero();    //!< [rad] magnetometer misalignment estimate δ
+  bool mag_align_valid = false;                       //!< δ applied to the field (MagAlignment)
+  std::uint32_t mag_align_samples = 0;
   std::uint32_t steps = 0, inits = 0, gyro_samples = 0, gyro_invalid = 0;
   std::uint32_t gyro_excluded = 0;                    //!< 10 Hz samples left out: FDI gyro fault
   std::uint8_t sgp4_error = 0;                        //!< est::Sgp4Error of the last propagation
@@ -189,6 +198,7 @@ class EstimationTask {
   est::IgrfModel<float, est::kIgrfOnboardDegree> igrf_{};
   double igrf_day_ = -1.0;                 // JD day of the last set_date
   est::AttitudeUkf12f ukf_{};
+  est::MagAlignment align_{};
   drivers::AnalogGyro gyro_{nullptr, drivers::AnalogGyroConfig{}};
   drivers::SunPanels sun_panels_{nullptr, drivers::SunPanelsConfig{}};
   math::Vec3f gyro_sum_ = math::Vec3f::Zero();

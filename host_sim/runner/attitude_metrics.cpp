@@ -74,6 +74,7 @@ fw::EstimationConfig estimation_config(const Scenario& sc, const EnvironmentMode
   c.inertia_B = sc.spacecraft.inertia_B.cast<float>();  // nominal (the truth has inertia_error)
   c.albedo_compensation = sc.albedo_compensation != "off";
   c.albedo.zonal = sc.albedo_compensation == "zonal";
+  c.mag_alignment = sc.mag_alignment;
   return c;
 }
 
@@ -151,6 +152,9 @@ void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
   e["ukf_fault_steps"] = tm.ukf_fault_count;
   e["gyro_bias_deg_s"] = {tm.gyro_bias_B.x() * kDeg, tm.gyro_bias_B.y() * kDeg, tm.gyro_bias_B.z() * kDeg};
   e["mag_bias_nT"] = {tm.mag_bias_B_nT.x(), tm.mag_bias_B_nT.y(), tm.mag_bias_B_nT.z()};
+  e["mag_align_deg"] = {tm.mag_align_rad.x() * kDeg, tm.mag_align_rad.y() * kDeg, tm.mag_align_rad.z() * kDeg};
+  e["mag_align_valid"] = tm.mag_align_valid;
+  e["mag_align_samples"] = tm.mag_align_samples;
   e["gyro_samples"] = tm.gyro_samples;
   e["gyro_invalid"] = tm.gyro_invalid;
   e["gyro_excluded"] = tm.gyro_excluded;  // issue F: 10 Hz samples left out after an FDI gyro fault

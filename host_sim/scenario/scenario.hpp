@@ -97,6 +97,7 @@ struct Scenario {
   double pointing_kd = 0.0;       //!< [N m s/rad] > 0 overrides its k_d
   std::optional<math::Vec3d> pointing_ki_B;  //!< [N m/(rad s)] set: overrides its per-axis k_i
   std::string albedo_compensation = "zonal";  //!< firmware.albedo_compensation: ADCS2 onboard albedo "zonal" | "uniform" (ρ 0.3) | "off"
+  bool mag_alignment = true;      //!< firmware.mag_alignment: ADCS2 onboard magnetometer alignment (EstimationConfig)
   DetumbleScoring detumble;
   double adcs1_board_mW = 57.0;   //!< [mW] ADCS1 electronics, seed 001 Table H.9 "Standby"
   double adcs2_board_mW = 395.0;  //!< [mW] ADCS2 electronics, seed 001 Table H.9 "Standby"

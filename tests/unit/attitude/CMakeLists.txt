@@ -1,5 +1,5 @@
 # tests for estimation/attitude (truth: host_sim/truth rigid-body propagation)
-adcs_unit_test(attitude_point_test SOURCES wahba_test.cpp triad_test.cpp
+adcs_unit_test(attitude_point_test SOURCES wahba_test.cpp triad_test.cpp mag_alignment_test.cpp
                LIBS adcs_est_attitude)
 adcs_unit_test(attitude_ukf_test SOURCES ukf_numerics_test.cpp ukf_convergence_test.cpp ukf_tuned_test.cpp
                LIBS adcs_est_attitude adcs_sim_truth)
