@@ -339,6 +339,9 @@ Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
   const bool gyro_prop = cfg_.gyro_propagation && in.gyro_fresh && finite(in.omega_meas_B);
   const Vec3<T> gyro_C = gyro_prop ? to_crf(cfg_, in.omega_meas_B) : Vec3<T>(Vec3<T>::Zero());
   (void)predict(torque, dipole, field_N_T, gyro_prop ? &gyro_C : nullptr, dt);
+  // A-priori rate: the sigma mean plus the error-state mean (update() adds dx_mean_ too; with
+  // the small α the weighted sum alone loses the rate to float cancellation).
+  out_.value.omega_prior_BN_B = to_sbrf(cfg_, Vec3<T>(w_ + dx_mean_.template segment<3>(3)));
   update(in, !gyro_prop);
   const bool ok_state = std::isfinite(q_.norm()) && finite(w_) && finite(bm_) && finite(bg_) &&
                         P_.allFinite() && std::isfinite(w_.norm());

@@ -120,6 +120,9 @@ template <class T, int L>
 struct UkfEstimate {
   math::Quat<T> q_BN;                                   //!< attitude of SBRF rel. N
   math::Vec3<T> omega_BN_B = math::Vec3<T>::Zero();     //!< [rad/s]
+  //! [rad/s] a-priori rate of the last step (step 1.5, before the update): J (ω − ω⁻)/dt is
+  //! the torque the dynamics model missed (est::ResidualDipoleRls)
+  math::Vec3<T> omega_prior_BN_B = math::Vec3<T>::Zero();
   math::Vec3<T> mag_bias_B_nT = math::Vec3<T>::Zero();  //!< [nT] zero without bias states
   math::Vec3<T> gyro_bias_B = math::Vec3<T>::Zero();    //!< [rad/s]
   math::Vec<T, L> p_diag = math::Vec<T, L>::Zero();     //!< diag P (error-state units)

@@ -5,3 +5,4 @@ adcs_unit_test(attitude_ukf_test SOURCES ukf_numerics_test.cpp ukf_convergence_t
                LIBS adcs_est_attitude adcs_sim_truth)
 adcs_unit_test(estimation_task_test SOURCES estimation_task_test.cpp LIBS adcs_fw_adcs2)
 adcs_unit_test(mag_calibration_test SOURCES mag_calibration_test.cpp LIBS adcs_mag_calibration)
+adcs_unit_test(residual_dipole_test SOURCES residual_dipole_test.cpp LIBS adcs_est_attitude)
