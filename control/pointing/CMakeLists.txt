@@ -6,5 +6,6 @@ adcs_flight_library(adcs_pointing
   ground_station.cpp
   sun_pointing.cpp
   controller.cpp
+  lqr.cpp
   rate_guard.cpp)
 target_link_libraries(adcs_pointing PUBLIC adcs_est_frames adcs_common)

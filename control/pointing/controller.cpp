@@ -72,6 +72,8 @@ void advance_integral(const PointingConfig& cfg, const Vec3f& dth, float error_r
 
 }  // namespace
 
+std::uint8_t scale_dipole_to_limits(Vec3f& m, const Vec3f& lim) { return scale_to_limits(m, lim); }
+
 PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,
                              const StampedReference& ref, PointingIntegral* integ) {
   PointingOutput out;

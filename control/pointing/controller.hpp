@@ -77,6 +77,10 @@ struct PointingIntegral {
 /// Validates a configuration (gains ≥ 0, inertia > 0, 0 < duty ≤ 1, m_max ≥ 0).
 [[nodiscard]] Status validate(const PointingConfig& cfg);
 
+/// Scales m by one factor so that |m_i| ≤ lim_i (direction kept); bit i of the result: axis i
+/// at its limit. Shared by pointing_step and lqr_pointing_step (lqr.hpp).
+[[nodiscard]] std::uint8_t scale_dipole_to_limits(Vec3f& m, const Vec3f& lim);
+
 /// One control step. Invalid input or reference, or |b| < b_min: zero dipole, valid=false.
 /// integ (optional): the integral state, advanced by the time since its last step (≤ 10 s).
 [[nodiscard]] PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,

@@ -7,6 +7,7 @@ adcs_unit_test(pointing_test
     sun_inertial_test.cpp
     controller_test.cpp
     closed_loop_test.cpp
+    lqr_test.cpp
   LIBS adcs_pointing)
 # PointingTask gating (firmware/adcs2/pointing_task.hpp) with the real EstimationTask.
 adcs_unit_test(pointing_task_test SOURCES pointing_task_test.cpp LIBS adcs_fw_adcs2)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "control/pointing/controller.hpp"
+#include "control/pointing/lqr.hpp"
 #include "control/pointing/nadir.hpp"
 
 namespace adcs::control::pointing::testsim {
@@ -33,6 +34,18 @@ inline void orbit(double t, Vec3d& r, Vec3d& v) {
   const double u = mean_motion() * t, inc = 98.0 * kDeg;
   r = kA * Vec3d(std::cos(u), std::sin(u) * std::cos(inc), std::sin(u) * std::sin(inc));
   v = kA * mean_motion() * Vec3d(-std::sin(u), std::cos(u) * std::cos(inc), std::cos(u) * std::sin(inc));
+}
+
+/// Orbit frame of nadir.hpp in double: rows x_O, y_O, z_O in N components (dcm_ON).
+inline math::Mat3d dcm_ON(double t) {
+  Vec3d r, v;
+  orbit(t, r, v);
+  const Vec3d z = -r.normalized(), y = -(r.cross(v)).normalized(), x = y.cross(z);
+  math::Mat3d c;
+  c.row(0) = x.transpose();
+  c.row(1) = y.transpose();
+  c.row(2) = z.transpose();
+  return c;
 }
 
 inline Vec3d field_N(const Vec3d& r) {  // [T]
@@ -90,7 +103,7 @@ inline double percentile(std::vector<double> v, double p) {
 /// acquisition (at most acq_orbits orbits), then `orbits` orbits of statistics.
 inline Result run_nadir(const PointingConfig& cfg, unsigned seed, double orbits = 3.0,
                         double acq_orbits = 4.0, Vec3d m_pm_B = Vec3d(0, 0, -0.003),
-                        double start_offset_deg = -1.0) {
+                        double start_offset_deg = -1.0, const LqrConfig* lqr = nullptr) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u11(-1.0, 1.0);
@@ -114,6 +127,12 @@ inline Result run_nadir(const PointingConfig& cfg, unsigned seed, double orbits 
   std::vector<double> sunlit, eclipse;
   double ok_since = -1, energy_J = 0, stat_time = 0, sat_steps = 0;
   Vec3d m_coil = Vec3d::Zero();
+  LqrGainTable table;  // lqr != nullptr: receding-horizon sweep every half table
+  const auto field_O = [&](double tk) {  // predicted field in the orbit frame (prediction = truth)
+    Vec3d rk, vk;
+    orbit(tk, rk, vk);
+    return Vec3f((dcm_ON(tk) * field_N(rk)).cast<float>());
+  };
   const int steps = static_cast<int>((acq_orbits + orbits) * T / dt);
   double t_end = -1;
   for (int k = 0; k < steps; ++k) {
@@ -135,7 +154,18 @@ inline Result run_nadir(const PointingConfig& cfg, unsigned seed, double orbits 
       in.valid = true;
       in.r_N_km = nav.r_N_km;
       in.r_valid = true;
-      const PointingOutput out = pointing_step(cfg, in, ref);
+      in.t_us = static_cast<TimeUs>(t * 1e6 + 0.5);
+      PointingOutput out;
+      if (lqr != nullptr) {
+        if (lqr_gain_at(table, in.t_us + static_cast<TimeUs>(lqr->step_s * kLqrGainSlots * 0.5e6F)) == nullptr) {
+          const double t0 = t;
+          const auto fn = [&](int kk) { return field_O(t0 + kk * double(lqr->step_s)); };
+          if (lqr_sweep(*lqr, cfg.inertia_B, in.t_us, fn, table) != Status::Ok) table.valid = false;
+        }
+        out = lqr_pointing_step(cfg, *lqr, table, in, ref);
+      } else {
+        out = pointing_step(cfg, in, ref);
+      }
       m_coil = out.m_B.valid ? Vec3d(out.m_B.value.cast<double>()) : Vec3d(Vec3d::Zero());
       if (res.acquisition_s >= 0 && t < t_end) {
         res.max_deg = std::max(res.max_deg, err);
