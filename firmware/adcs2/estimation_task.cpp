@@ -57,6 +57,10 @@ Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
   gyro_n_ = 0;
   dipole_sum_uAm2_.setZero();
   dipole_n_ = 0;
+  res_rls_.configure(cfg.residual);
+  res_prev_ = ResidualPrev{};
+  res_.value.setZero();
+  res_.valid = false;
   configured_ = true;
   tm_.state = EstState::WaitingInit;
   return Status::Ok;
@@ -264,7 +268,9 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   }
   in.mag_B_nT = b_B_nT; in.mag_N_nT = b_N_nT_; in.mag_fresh = mag_fresh;
   in.omega_meas_B = gyro; in.gyro_fresh = gyro_ok;
-  in.dipole_B = dipole_B;  // the coils' torque on the dynamics model (issue H)
+  // The coils' torque on the dynamics model (issue H), plus the converged residual dipole.
+  const math::Vec3f fed_B = res_.valid ? res_.value : math::Vec3f(math::Vec3f::Zero());
+  in.dipole_B = dipole_B + fed_B;
   const Status s = ukf_.step(in);
   const auto& e = ukf_.output();
   out_.value.q_BN = e.value.q_BN;
@@ -281,6 +287,51 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   tm_.ukf_fault_count = e.value.fault_count;
   tm_.p_resets = e.value.p_reset_count;
   tm_.state = !ok(s) ? EstState::Degraded : (trusted_ ? EstState::Running : EstState::Converging);
+  in.dipole_B = dipole_B;  // the coils only: the sample gate looks at them
+  sample_residual(in, s, fed_B);
+}
+
+// Residual dipole, estimation/attitude/residual_dipole.hpp Eq. (1), sample of interval k−1 → k:
+//   τ_{k−1} = J (c_{k−1} + r_k − r_{k−1}) / Δt + m_fed,{k−1} × b_{k−1},
+// c = ω⁺ − ω⁻ the UKF's rate correction, r = ω_meas − ω̂⁻ − b̂_g⁻ its gyro residual (≈ the
+// a-priori rate error, truth − ω⁻, plus noise): the truth obeys ω_k = F(ω_{k−1}) + τ Δt/J and the
+// filter ω⁻_k = F(ω⁺_{k−1}), so (ω_k − ω⁻_k) − (ω_{k−1} − ω⁺_{k−1}) = τ Δt/J. The correction
+// alone lags the torque by the rate loop's ≈ 100 s time constant (√(q_ω/R_gyro) ≈ 0.01 per
+// step), which shrinks the estimate when the field turns faster than that in B (a tumble);
+// the residual difference r_k − r_{k−1} restores it, and its noise is differenced (a regressor
+// that turns slowly cancels it in the sums). b is the onboard field rotated by the posterior
+// attitude (the field the UKF's torque model used). m_fed × b added back: the regression sees
+// the whole residual whatever part the filter already models, so feeding the estimate back
+// does not close a loop on it. Sampled only on clean steps of a trusted filter with the gyro
+// used in both steps and without large coil dipoles.
+void EstimationTask::sample_residual(const est::UkfInput<float>& in, Status s, const math::Vec3f& fed_B) {
+  tm_.residual_flags = 0;
+  if (!cfg_.residual_dipole) return;
+  const auto& e = ukf_.output().value;
+  const bool clean = ok(s) && out_.valid && in.gyro_fresh && (e.blocks & est::kBlockGyro) != 0 && in.dt_s > 0.5f &&
+                     in.dt_s < 2.0f && in.dipole_B.cwiseAbs().maxCoeff() <= cfg_.residual_coil_max_Am2;
+  const math::Vec3f r_gyro(e.residual[6], e.residual[7], e.residual[8]);
+  if (clean && res_prev_.ok) {
+    const math::Vec3f dw = res_prev_.c + r_gyro - res_prev_.r;
+    const math::Vec3f tau_nNm = cfg_.inertia_B * dw * (1e9f / in.dt_s) + res_prev_.fed_B.cross(res_prev_.b_uT) * 1e3f;
+    tm_.residual_tau_B_nNm = tau_nNm;
+    if (res_rls_.update(tau_nNm, res_prev_.b_uT)) tm_.residual_flags |= 4u;
+  }
+  res_prev_.ok = clean;
+  res_prev_.c = e.omega_BN_B - e.omega_prior_BN_B;
+  res_prev_.r = r_gyro;
+  res_prev_.fed_B = fed_B;
+  res_prev_.b_uT = math::rotate(e.q_BN, b_N_nT_) * 1e-3f;
+  const est::ResidualDipoleEstimate& r = res_rls_.estimate();
+  res_.value = r.converged ? r.m_B : math::Vec3f(math::Vec3f::Zero());
+  res_.valid = r.converged;
+  res_.t_us = in.t_us;
+  tm_.residual_dipole_B = r.m_B;
+  tm_.residual_sigma_Am2 = r.sigma_Am2;
+  tm_.residual_samples = r.samples;
+  tm_.residual_skipped = r.skipped;
+  if (r.valid) tm_.residual_flags |= 1u;
+  if (r.converged) tm_.residual_flags |= 2u;
 }
 
 }  // namespace adcs::fw

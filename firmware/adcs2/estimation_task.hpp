@@ -24,6 +24,7 @@
 #include "drivers/sunsensor/sun_panels.hpp"
 #include "estimation/attitude/attitude_ukf.hpp"
 #include "estimation/attitude/mag_alignment.hpp"
+#include "estimation/attitude/residual_dipole.hpp"
 #include "estimation/igrf/igrf_model.hpp"
 #include "estimation/sgp4/sgp4.hpp"
 #include "estimation/sunsensor/albedo_onboard.hpp"
@@ -108,6 +109,14 @@ struct EstimationConfig {
   bool albedo_compensation = true;        //!< sun vector with the onboard albedo model once the UKF runs
   est::sun::AlbedoConfig albedo{};
   bool gyro_propagation = false;          //!< ukf_tuning.hpp: dynamics (false) or gyro-driven
+  //! Onboard residual-dipole estimate (est::ResidualDipoleRls, docs/POINTING.md "Session 5"):
+  //! learnt from the UKF's rate corrections; once converged it joins the UKF dipole input and
+  //! (PointingTask) the controller's magnet compensation. false: not run, nothing fed.
+  bool residual_dipole = true;
+  est::ResidualDipoleConfig residual{};
+  //! [A m^2] steps whose realised coil dipole exceeds this on an axis are not sampled: the
+  //! B-dot dipoles (up to 0.02 A m²) carry coil-calibration errors larger than the residual
+  float residual_coil_max_Am2 = 0.008f;
 };
 
 /// Why the estimate is (not) trusted (telemetry).
@@ -143,6 +152,12 @@ struct EstimationTelemetry {
   std::uint32_t gyro_excluded = 0;                    //!< 10 Hz samples left out: FDI gyro fault
   std::uint8_t sgp4_error = 0;                        //!< est::Sgp4Error of the last propagation
   std::uint8_t model_faults = 0;                      //!< bit 0 SGP4, bit 1 IGRF date out of range, bit 2 IGRF field
+  math::Vec3f residual_dipole_B = math::Vec3f::Zero();  //!< [A m^2] residual-dipole estimate (last solvable)
+  float residual_sigma_Am2 = 0.0f;                    //!< [A m^2] its √trace P
+  std::uint8_t residual_flags = 0;                    //!< bit 0 valid, bit 1 converged (fed), bit 2 sampled this step
+  std::uint32_t residual_samples = 0;                 //!< RLS samples since configure
+  math::Vec3f residual_tau_B_nNm = math::Vec3f::Zero();  //!< [nN m] the last sample τ of Eq. (1)
+  std::uint32_t residual_skipped = 0;                 //!< samples the RLS refused (weak field, |τ| outlier)
 };
 
 class EstimationTask {
@@ -182,6 +197,9 @@ class EstimationTask {
   const math::Vec3f& model_field_N_nT() const { return b_N_nT_; }
   /// Onboard orbit of the last step (SGP4, TEME) and GMST of the same instant, for the
   /// pointing references (issue H); valid while the models ran without fault.
+  /// Residual dipole [A m²] in B, valid once converged (and EstimationConfig::residual_dipole):
+  /// the pointing controller compensates it with the permanent magnet.
+  const Stamped<math::Vec3f>& residual_dipole() const { return res_; }
   const math::Vec3f& model_r_N_km() const { return r_N_km_; }
   const math::Vec3f& model_v_N_km_s() const { return v_N_km_s_; }
   float model_gmst_rad() const { return gmst_rad_; }
@@ -191,6 +209,7 @@ class EstimationTask {
   bool models(TimeUs now_us);
   void measure_sun(TimeUs now_us);
   bool tilted_cosines(const drivers::SunPanelsSample& p, float (&c)[est::sun::kTiltedCells]);
+  void sample_residual(const est::UkfInput<float>& in, Status s, const math::Vec3f& fed_B);
 
   EstimationConfig cfg_{};
   bool configured_ = false;
@@ -219,6 +238,13 @@ class EstimationTask {
   TimeUs last_step_us_ = 0;
   Stamped<est::sun::SunVectorMeas> sun_{};
   Stamped<AttitudeEstimate> out_{};
+  est::ResidualDipoleRls res_rls_{};
+  struct ResidualPrev {                    // step k−1 of the residual-dipole sample
+    bool ok = false;
+    math::Vec3f c = math::Vec3f::Zero(), r = math::Vec3f::Zero(), fed_B = math::Vec3f::Zero(),
+                b_uT = math::Vec3f::Zero();
+  } res_prev_{};
+  Stamped<math::Vec3f> res_{};
   EstimationTelemetry tm_{};
 };
 

@@ -120,6 +120,7 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   }
   in.r_N_km = nav.r_N_km;
   in.r_valid = true;
+  if (est.residual_dipole().valid) in.m_res_B = est.residual_dipole().value;  // compensated with the magnet
   in.t_us = now_us;
   in.valid = true;
   out_ = cp::pointing_step(cfg_, in, ref_, &integ_);

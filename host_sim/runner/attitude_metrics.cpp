@@ -44,7 +44,7 @@ void AttitudeMetrics::trace(double t, const math::Quatd& q_BN, const math::Vec3d
   if (trace_ == nullptr) {
     trace_ = std::fopen(path, "w");
     if (trace_ == nullptr) return;
-    std::fputs("t,err_deg,illum,valid,sun_valid,sun_err_deg,n_lit,flag,sx,sy,sz,tx,ty,tz,r0,r1,r2,r3,r4,r5,sig_deg,ex,ey,ez,bmx,bmy,bmz,bgx,bgy,bgz\n", trace_);
+    std::fputs("t,err_deg,illum,valid,sun_valid,sun_err_deg,n_lit,flag,sx,sy,sz,tx,ty,tz,r0,r1,r2,r3,r4,r5,sig_deg,ex,ey,ez,bmx,bmy,bmz,bgx,bgy,bgz,taux,tauy,tauz,resx,resy,resz,res_flags\n", trace_);
   }
   const auto& sun = est.sun_measurement();
   const math::Vec3d s = sun.value.s_B.cast<double>();
@@ -52,13 +52,15 @@ void AttitudeMetrics::trace(double t, const math::Quatd& q_BN, const math::Vec3d
   const double ae = o.valid ? kDeg * math::angle_between(o.value.q_BN.cast<double>(), q_BN) : -1.0;
   const auto& tm = est.telemetry();
   const math::Vec3d ev = math::to_rotation_vector(math::attitude_error(o.value.q_BN.cast<double>(), q_BN));
-  std::fprintf(trace_, "%.1f,%.4f,%.3f,%d,%d,%.4f,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.0f,%.0f,%.0f,%.4f,%.4f,%.4f\n", t, ae,
+  std::fprintf(trace_, "%.1f,%.4f,%.3f,%d,%d,%.4f,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.0f,%.0f,%.0f,%.4f,%.4f,%.4f,%.2f,%.2f,%.2f,%.6f,%.6f,%.6f,%d\n", t, ae,
                illumination, o.valid ? 1 : 0, sun.valid ? 1 : 0, se, sun.value.n_lit, int(sun.value.flag), s.x(), s.y(),
                s.z(), sun_B.x(), sun_B.y(), sun_B.z(), double(tm.residual[0]), double(tm.residual[1]),
                double(tm.residual[2]), double(tm.residual[3]), double(tm.residual[4]), double(tm.residual[5]),
                kDeg * double(o.value.sigma_att_rad), kDeg * ev.x(), kDeg * ev.y(), kDeg * ev.z(), double(tm.mag_bias_B_nT.x()),
                double(tm.mag_bias_B_nT.y()), double(tm.mag_bias_B_nT.z()), kDeg * double(tm.gyro_bias_B.x()),
-               kDeg * double(tm.gyro_bias_B.y()), kDeg * double(tm.gyro_bias_B.z()));
+               kDeg * double(tm.gyro_bias_B.y()), kDeg * double(tm.gyro_bias_B.z()), double(tm.residual_tau_B_nNm.x()),
+               double(tm.residual_tau_B_nNm.y()), double(tm.residual_tau_B_nNm.z()), 1e3 * double(tm.residual_dipole_B.x()),
+               1e3 * double(tm.residual_dipole_B.y()), 1e3 * double(tm.residual_dipole_B.z()), int(tm.residual_flags));
 }
 
 fw::EstimationConfig estimation_config(const Scenario& sc, const EnvironmentModel& env) {
@@ -70,8 +72,11 @@ fw::EstimationConfig estimation_config(const Scenario& sc, const EnvironmentMode
   const est::CalendarDate cal = est::calendar_from_jd(env.start_jd_utc());
   const Result<int> leap = est::tai_minus_utc_s(cal);
   c.tai_minus_utc_s = leap.ok() ? leap.value() : 37;
-  c.magnet_B = sc.spacecraft.fixed_dipole_B().cast<float>();  // magnet + residual dipole (measured before flight)
+  // The permanent magnet only (measured before flight); the residual dipole is unknown onboard
+  // (est::ResidualDipoleRls learns it). Session 4 gave the filter magnet + true residual.
+  c.magnet_B = sc.spacecraft.permanent_magnet_B.cast<float>();
   c.inertia_B = sc.spacecraft.inertia_B.cast<float>();  // nominal (the truth has inertia_error)
+  c.residual_dipole = sc.residual_dipole_estimation;
   c.albedo_compensation = sc.albedo_compensation != "off";
   c.albedo.zonal = sc.albedo_compensation == "zonal";
   c.mag_alignment = sc.mag_alignment;
@@ -89,6 +94,7 @@ void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3
   }
   const auto& o = est.output();
   if (init_t_ < 0.0 && last_tm_.inits > 0) init_t_ = t;
+  if (res_converged_t_ < 0.0 && (last_tm_.residual_flags & 2u) != 0) res_converged_t_ = t;
   trace(t, q_BN, sun_B, illumination, est);
   if (!o.valid) {
     last_bad_t_ = t;
@@ -158,6 +164,15 @@ void AttitudeMetrics::write(nlohmann::ordered_json& j) const {
   e["gyro_samples"] = tm.gyro_samples;
   e["gyro_invalid"] = tm.gyro_invalid;
   e["gyro_excluded"] = tm.gyro_excluded;  // issue F: 10 Hz samples left out after an FDI gyro fault
+  const math::Vec3d m_est = tm.residual_dipole_B.cast<double>();
+  e["residual_dipole"] = {{"estimate_Am2", {m_est.x(), m_est.y(), m_est.z()}},
+                          {"truth_Am2", {truth_res_B_.x(), truth_res_B_.y(), truth_res_B_.z()}},
+                          {"error_Am2", (m_est - truth_res_B_).norm()},
+                          {"sigma_Am2", tm.residual_sigma_Am2},
+                          {"samples", tm.residual_samples},
+                          {"skipped", tm.residual_skipped},
+                          {"converged", (tm.residual_flags & 2u) != 0},
+                          {"converged_s", res_converged_t_ >= 0.0 ? nlohmann::ordered_json(res_converged_t_) : nlohmann::ordered_json(nullptr)}};
   j["estimation"] = e;
 }
 

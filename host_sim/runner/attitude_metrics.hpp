@@ -18,7 +18,9 @@
 // Diagnostics: ADCS_EST_TRACE=file.csv writes one row per estimate (error, sun vector and its
 // error, lit faces, residuals, σ, error rotation vector [deg] in B).
 //   rate_error_deg_s       {p95, max, rms} of |ω_est − ω_true| after convergence
-//   estimation             {valid_fraction, inits, p_resets, ukf_fault_steps, final biases}
+//   estimation             {valid_fraction, inits, p_resets, ukf_fault_steps, final biases,
+//                          residual_dipole {estimate_Am2, truth_Am2, error_Am2, sigma_Am2,
+//                          converged, converged_s}: the onboard residual-dipole estimate at the end}
 #pragma once
 #include <cstdio>
 #include <vector>
@@ -53,6 +55,8 @@ class AttitudeMetrics {
     if (trace_ != nullptr) std::fclose(trace_);
   }
   bool any() const { return !samples_.empty(); }
+  /// [A m²] the truth residual dipole, for estimation.residual_dipole.error_Am2
+  void set_truth_residual_dipole(const math::Vec3d& m_B) { truth_res_B_ = m_B; }
 
  private:
   struct Sample {
@@ -72,6 +76,8 @@ class AttitudeMetrics {
   std::size_t updates_ = 0, valid_ = 0;
   TimeUs last_est_us_ = 0;
   fw::EstimationTelemetry last_tm_{};
+  math::Vec3d truth_res_B_ = math::Vec3d::Zero();
+  double res_converged_t_ = -1.0;  // [s] first time the residual-dipole estimate converged
 };
 
 }  // namespace adcs::sim

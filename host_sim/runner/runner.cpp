@@ -249,6 +249,7 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   FaultInjector faults(sc.faults, sc.boards);  // issue F: [[faults]] at t_s
   ModeMetrics mode_metrics;
   AttitudeMetrics attitude;  // issue G: ADCS2 estimation task vs truth
+  attitude.set_truth_residual_dipole(sc.spacecraft.residual_dipole_B);
   CommandSchedule commands(sc.commands);  // issue H: [[commands]] at t_s
   PointingMetrics pointing;  // issue H: true attitude vs the ADCS2 reference in POINTING
   for (auto& n : nodes)

@@ -57,6 +57,23 @@ TEST(PointingController, CompensatesTheMagnetAtZeroError) {
   EXPECT_NEAR(out.m_B.value.x(), 0.0F, 1e-9F);
 }
 
+TEST(PointingController, CompensatesTheEstimatedResidualDipoleWithTheMagnet) {
+  // PointingInput::m_res_B (onboard residual-dipole estimate): at zero error the coils cancel
+  // magnet + residual, duty · m = −(m_pm + m_res); a non-finite estimate is ignored.
+  const PointingConfig cfg = PointingConfig::designed();
+  const StampedReference ref = inertial_hold_reference(math::Quatf(), 0);
+  PointingInput in = input(math::Quatf(), math::Vec3f::Zero(), math::Vec3f(20, -10, 30));
+  in.m_res_B = math::Vec3f(4e-4F, -3e-4F, 4e-4F);
+  const PointingOutput out = pointing_step(cfg, in, ref);
+  ASSERT_TRUE(out.m_B.valid);
+  EXPECT_NEAR(cfg.duty * out.m_B.value.x(), -4e-4F, 1e-8F);
+  EXPECT_NEAR(cfg.duty * out.m_B.value.y(), 3e-4F, 1e-8F);
+  EXPECT_NEAR(cfg.duty * out.m_B.value.z(), 0.003F - 4e-4F, 1e-7F);
+  in.m_res_B.x() = NAN;
+  const PointingOutput o2 = pointing_step(cfg, in, ref);
+  EXPECT_NEAR(cfg.duty * o2.m_B.value.z(), 0.003F, 1e-7F);
+}
+
 // PointingIntegral: τ_i = −k_i ⊙ δθ Δt per step (Δt from the time stamps), nothing at the first
 // step, above the window or after a gap > 10 s, each axis clamped to ±integral_max_Nm.
 TEST(PointingController, IntegralAccumulatesInsideTheWindowAndClamps) {
