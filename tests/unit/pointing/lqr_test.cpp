@@ -184,7 +184,10 @@ TEST(PointingLqr, ClosedLoopOnTheTrueStateBeatsThePd) {
   int acquired[2] = {0, 0};
   double worst_s[2] = {0, 0}, worst_e[2] = {0, 0}, mean_acq[2] = {0, 0};
   for (unsigned seed = 1; seed <= seeds; ++seed) {
-    const testsim::Result r[2] = {testsim::run_nadir(cfg, seed), testsim::run_nadir(cfg, seed, 3.0, 4.0, m_pm, -1.0, &lc)};
+    const char* tl = std::getenv("ADCS_LQR_PRED_TILT_DEG");
+    const double tilt = tl != nullptr ? std::atof(tl) : 0.0;
+    const testsim::Result r[2] = {testsim::run_nadir(cfg, seed),
+                                  testsim::run_nadir(cfg, seed, 3.0, 4.0, m_pm, -1.0, &lc, tilt)};
     for (int j = 0; j < 2; ++j) {
       std::printf("%s seed %u: acquisition %.0f s, sunlit 2sig %.2f, eclipse 2sig %.2f, max %.2f deg, %.1f mW\n",
                   j == 0 ? "PD " : "LQR", seed, r[j].acquisition_s, r[j].two_sigma_sunlit_deg,
@@ -213,6 +216,12 @@ TEST(PointingLqr, ClosedLoopOnTheTrueStateBeatsThePd) {
   // 3.42 / 0.38°; over 3 orbits: PD 4.24 / 1.20°, LQR 1.19 / 0.35°.
   const testsim::Result p5 = testsim::run_nadir(cfg, 1, orbits5, 4.0, m_pm, 5.0);
   const testsim::Result l5 = testsim::run_nadir(cfg, 1, orbits5, 4.0, m_pm, 5.0, &lc);
+  // Model error: the predicted field turned by 15° (the centred dipole vs IGRF differ by ≈ 10°
+  // in direction at 630 km). Measured over 1 orbit: 3.57 / 0.70°, max 4.81°.
+  const testsim::Result t5 = testsim::run_nadir(cfg, 1, orbits5, 4.0, m_pm, 5.0, &lc, 15.0);
+  std::printf("5 deg start, prediction turned 15 deg: LQR sunlit 2sig %.2f eclipse %.2f max %.2f deg\n",
+              t5.two_sigma_sunlit_deg, t5.two_sigma_eclipse_deg, t5.max_deg);
+  EXPECT_LE(t5.max_deg, 5.0);
   std::printf("5 deg start: PD sunlit 2sig %.2f eclipse %.2f max %.2f; LQR sunlit 2sig %.2f eclipse %.2f max %.2f deg\n",
               p5.two_sigma_sunlit_deg, p5.two_sigma_eclipse_deg, p5.max_deg, l5.two_sigma_sunlit_deg,
               l5.two_sigma_eclipse_deg, l5.max_deg);

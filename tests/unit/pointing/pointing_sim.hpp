@@ -103,7 +103,8 @@ inline double percentile(std::vector<double> v, double p) {
 /// acquisition (at most acq_orbits orbits), then `orbits` orbits of statistics.
 inline Result run_nadir(const PointingConfig& cfg, unsigned seed, double orbits = 3.0,
                         double acq_orbits = 4.0, Vec3d m_pm_B = Vec3d(0, 0, -0.003),
-                        double start_offset_deg = -1.0, const LqrConfig* lqr = nullptr) {
+                        double start_offset_deg = -1.0, const LqrConfig* lqr = nullptr,
+                        double lqr_pred_tilt_deg = 0.0) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u11(-1.0, 1.0);
@@ -128,10 +129,13 @@ inline Result run_nadir(const PointingConfig& cfg, unsigned seed, double orbits 
   double ok_since = -1, energy_J = 0, stat_time = 0, sat_steps = 0;
   Vec3d m_coil = Vec3d::Zero();
   LqrGainTable table;  // lqr != nullptr: receding-horizon sweep every half table
-  const auto field_O = [&](double tk) {  // predicted field in the orbit frame (prediction = truth)
+  // Predicted field in the orbit frame: the truth, or (model-error test) turned by
+  // lqr_pred_tilt_deg about (1, 1, 1) in N.
+  const Quatd q_tilt = math::from_axis_angle(Vec3d(1, 1, 1).normalized(), lqr_pred_tilt_deg * kDeg);
+  const auto field_O = [&](double tk) {
     Vec3d rk, vk;
     orbit(tk, rk, vk);
-    return Vec3f((dcm_ON(tk) * field_N(rk)).cast<float>());
+    return Vec3f((dcm_ON(tk) * math::rotate(q_tilt, field_N(rk))).cast<float>());
   };
   const int steps = static_cast<int>((acq_orbits + orbits) * T / dt);
   double t_end = -1;
