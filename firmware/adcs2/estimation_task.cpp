@@ -323,8 +323,11 @@ void EstimationTask::sample_residual(const est::UkfInput<float>& in, Status s, c
   res_prev_.fed_B = fed_B;
   res_prev_.b_uT = math::rotate(e.q_BN, b_N_nT_) * 1e-3f;
   const est::ResidualDipoleEstimate& r = res_rls_.estimate();
-  res_.value = r.converged ? r.m_B : math::Vec3f(math::Vec3f::Zero());
-  res_.valid = r.converged;
+  // Fed only when significant (|m̂| > residual_significance · √trace P): a dipole the RLS
+  // cannot tell from zero would add its estimation error (≈ 2e-5 A m²) as a torque bias.
+  const bool use = r.converged && r.m_B.norm() > cfg_.residual_significance * r.sigma_Am2;
+  res_.value = use ? r.m_B : math::Vec3f(math::Vec3f::Zero());
+  res_.valid = use;
   res_.t_us = in.t_us;
   tm_.residual_dipole_B = r.m_B;
   tm_.residual_sigma_Am2 = r.sigma_Am2;

@@ -80,6 +80,7 @@ fw::EstimationConfig estimation_config(const Scenario& sc, const EnvironmentMode
   c.albedo_compensation = sc.albedo_compensation != "off";
   c.albedo.zonal = sc.albedo_compensation == "zonal";
   c.mag_alignment = sc.mag_alignment;
+  c.trust_sigma_rad = float(sc.trust_sigma_deg * 3.14159265358979 / 180.0);
   return c;
 }
 

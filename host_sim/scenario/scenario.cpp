@@ -166,6 +166,7 @@ void read_devices(TomlReader& r, Scenario& s) {
   if (s.albedo_compensation != "zonal" && s.albedo_compensation != "uniform" && s.albedo_compensation != "off")
     r.fail("firmware.albedo_compensation", "expected \"zonal\", \"uniform\" or \"off\"");
   s.mag_alignment = r.boolean("firmware.mag_alignment", s.mag_alignment);
+  s.trust_sigma_deg = r.positive("firmware.trust_sigma_deg", s.trust_sigma_deg);
   if (!(s.bdot_wc_rad_s >= 0.0 && s.bdot_wc_rad_s <= 20000.0))
     r.fail("firmware.bdot_wc_rad_s", "must be in [0, 20000] rad/s (0: the preset's w_c)");
   s.detumble.threshold_deg_s = r.positive("detumble.threshold_deg_s", s.detumble.threshold_deg_s);

@@ -98,6 +98,7 @@ struct Scenario {
   std::optional<math::Vec3d> pointing_ki_B;  //!< [N m/(rad s)] set: overrides its per-axis k_i
   bool residual_dipole_estimation = true;  //!< firmware.residual_dipole_estimation: ADCS2 EstimationConfig::residual_dipole
   std::string albedo_compensation = "zonal";  //!< firmware.albedo_compensation: ADCS2 onboard albedo "zonal" | "uniform" (ρ 0.3) | "off"
+  double trust_sigma_deg = 1.2;   //!< firmware.trust_sigma_deg: ADCS2 EstimationConfig::trust_sigma_rad [deg]
   bool mag_alignment = true;      //!< firmware.mag_alignment: ADCS2 onboard magnetometer alignment (EstimationConfig)
   DetumbleScoring detumble;
   double adcs1_board_mW = 57.0;   //!< [mW] ADCS1 electronics, seed 001 Table H.9 "Standby"

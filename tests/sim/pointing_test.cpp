@@ -95,6 +95,10 @@ TEST(SimPointing, NadirHoldFromTheReference) {
                   "initial.omega_BN_B_deg_s=[0.0, -0.06199, 0.0]", std::string("sim.duration_s=") + (std::getenv("ADCS_POINT_SHORT") ? "300.0" : "6000.0")};
   adcs::sim::Scenario sc = adcs::sim::load_scenario(kScen + "pointing_nadir.toml", lo);
   sc.commands.at(0).t_s = 3.0;  // POINTING as soon as the estimate is valid (first at 2.1 s)
+  // The estimate trusted from its first step (trust gate off): with the default 1.2° gate
+  // POINTING would start at ~120 s, after B-dot in DETUMBLE has spun the body up to
+  // 0.47°/s, and the run would measure an acquisition instead of the hold.
+  sc.trust_sigma_deg = 180.0;
   const Json j = run(sc);
   print("nadir_hold", j);
   const Json& e = j["pointing_error_by_ref_deg"]["3"];
