@@ -52,11 +52,12 @@ TEST(SimEstimation, SeedTable62ConditionsTwoOrbits) {
   adcs::test::report("G.sim.convergence_time", t_conv, "s", "<= 300 s from the start", t_conv <= 300.0);
   adcs::test::report("G.sim.sun_vector_p95", sun95, "deg", "(photodiodes, albedo in truth)", true);
   adcs::test::report("G.sim.rate_error_p95", rate95, "deg/s", "(after convergence)", true);
-  // All goals met since session 5 (seed 7; docs/ATTITUDE.md "Session 5"): eclipse p95 2.36 /
-  // max 3.12°; sunlit p95 1.38° / max 2.30° (session 4: 1.40 / 4.68°, the decay from the 8°
-  // Wahba start and the eclipse-exit peaks of 3.27°) with the trust gate (filter initialised
-  // at 2 s, valid at 120 s when its 1σ came below 1.2°) and the cut sun axis left out of the
-  // update; converged (valid and below 5° for good) at 120 s.
+  // All goals met since session 5 (seed 7; docs/ATTITUDE.md "Session 5 — final"): sunlit p95
+  // 1.04° / max 2.83°, eclipse p95 1.58° / max 2.71° (session 4: 1.40 / 4.68°, 2.35 / 3.13°):
+  // the trust gate (filter initialised at 1 s, valid at 126 s when its 1σ came below 1.2°; the
+  // 8° Wahba start with the uncorrected magnetometer bias excluded), the cut sun axis left out
+  // of the update (the eclipse-exit peaks of 3.3°) and the onboard magnetometer alignment;
+  // converged (valid and below 5° for good) at 126 s.
   EXPECT_LE(e95, 3.0);
   EXPECT_LE(emax, 6.0);
   EXPECT_LE(t_conv, 300.0);
