@@ -72,7 +72,12 @@ void advance_integral(const PointingConfig& cfg, const Vec3f& dth, float error_r
 
 }  // namespace
 
-std::uint8_t scale_dipole_to_limits(Vec3f& m, const Vec3f& lim) { return scale_to_limits(m, lim); }
+void set_coil_dipole(const PointingConfig& cfg, const PointingInput& in, const Vec3f& m_des, PointingOutput& out) {
+  Vec3f m = (m_des - cfg.m_pm_B - (in.m_res_B.allFinite() ? in.m_res_B : Vec3f(Vec3f::Zero()))) / cfg.duty;
+  out.saturated_axes = scale_to_limits(m, cfg.m_max_B);
+  out.m_B.value = m;
+  out.m_B.valid = true;
+}
 
 PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,
                              const StampedReference& ref, PointingIntegral* integ) {
@@ -107,11 +112,7 @@ PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,
     }
   }
   // m = b × τ / |b|² with b in T: (b_uT × τ) / |b_uT|² · 1e6.
-  const Vec3f m_des = in.b_B_uT.cross(out.tau_des_B) * (1.0e6F / b2);
-  Vec3f m = (m_des - cfg.m_pm_B - (in.m_res_B.allFinite() ? in.m_res_B : Vec3f(Vec3f::Zero()))) / cfg.duty;
-  out.saturated_axes = scale_to_limits(m, cfg.m_max_B);
-  out.m_B.value = m;
-  out.m_B.valid = true;
+  set_coil_dipole(cfg, in, in.b_B_uT.cross(out.tau_des_B) * (1.0e6F / b2), out);
   return out;
 }
 

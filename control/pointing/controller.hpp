@@ -77,9 +77,11 @@ struct PointingIntegral {
 /// Validates a configuration (gains ≥ 0, inertia > 0, 0 < duty ≤ 1, m_max ≥ 0).
 [[nodiscard]] Status validate(const PointingConfig& cfg);
 
-/// Scales m by one factor so that |m_i| ≤ lim_i (direction kept); bit i of the result: axis i
-/// at its limit. Shared by pointing_step and lqr_pointing_step (lqr.hpp).
-[[nodiscard]] std::uint8_t scale_dipole_to_limits(Vec3f& m, const Vec3f& lim);
+/// Coil dipole from the desired total dipole m_des (⊥ b): m = (m_des − m_pm − m_res) / duty
+/// (the magnet and the estimated residual dipole cancelled), scaled by one factor so that
+/// |m_i| ≤ m_max_i (direction kept); sets out.m_B (valid) and out.saturated_axes (bit i: axis i
+/// at its limit). Shared by pointing_step and lqr_pointing_step (lqr.hpp).
+void set_coil_dipole(const PointingConfig& cfg, const PointingInput& in, const Vec3f& m_des, PointingOutput& out);
 
 /// One control step. Invalid input or reference, or |b| < b_min: zero dipole, valid=false.
 /// integ (optional): the integral state, advanced by the time since its last step (≤ 10 s).

@@ -45,11 +45,7 @@ PointingOutput lqr_pointing_step(const PointingConfig& cfg, const LqrConfig& lc,
   const Vec3f b_hat = in.b_B_uT / std::sqrt(b2);
   m_des -= b_hat * b_hat.dot(m_des);  // the part along the measured field gives no torque
   out.tau_des_B = m_des.cross(in.b_B_uT) * 1.0e-6F;
-  // Magnet and the onboard residual-dipole estimate compensated as in pointing_step.
-  Vec3f m = (m_des - cfg.m_pm_B - (in.m_res_B.allFinite() ? in.m_res_B : Vec3f(Vec3f::Zero()))) / cfg.duty;
-  out.saturated_axes = scale_dipole_to_limits(m, cfg.m_max_B);
-  out.m_B.value = m;
-  out.m_B.valid = true;
+  set_coil_dipole(cfg, in, m_des, out);  // magnet and residual estimate cancelled, as pointing_step
   return out;
 }
 
