@@ -161,9 +161,13 @@ TEST(RateEkf, MagnetometerAcceptanceAtFourRates) {
     }
     EXPECT_LE(corr.p95_deg_s, target) << w;
     char item[96];
-    std::snprintf(item, sizeof item, "G.rate.mag10Hz_p95_%gdps", w);
-    adcs::test::report(item, plain.p95_deg_s, "deg/s", "<= 0.15 + 2% |w|", plain.p95_deg_s <= target);
+    // The delivered estimator is the one with the field term: it carries the requirement and
+    // the goal; the seed's model without it is reported for comparison.
+    std::snprintf(item, sizeof item, "G.rate.mag10Hz_seedmodel_p95_%gdps", w);
+    adcs::test::report(item, plain.p95_deg_s, "deg/s", "info (no field term; req. would be <= 0.15 + 2% |w|)", true);
     std::snprintf(item, sizeof item, "G.rate.mag10Hz_fieldterm_p95_%gdps", w);
+    adcs::test::report(item, corr.p95_deg_s, "deg/s", "<= 0.15 + 2% |w|", corr.p95_deg_s <= target);
+    std::snprintf(item, sizeof item, "G.rate.mag10Hz_fieldterm_goal_%gdps", w);
     adcs::test::report(item, corr.p95_deg_s, "deg/s", "goal <= 0.05", corr.p95_deg_s <= 0.05);
   }
 }
