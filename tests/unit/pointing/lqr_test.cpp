@@ -159,12 +159,6 @@ TEST(PointingLqr, GainTableLookupAndInvalidInput) {
   EXPECT_FALSE(table.valid);
 }
 
-}  // namespace
-}  // namespace adcs::control::pointing
-
-namespace adcs::control::pointing {
-namespace {
-
 // Truth-state harness (pointing_sim.hpp): the LQR (PD above the 20° handover) against the PD
 // preset from random detumbled starts and from 5° off the orbit frame (docs/POINTING.md
 // "Session 5"). CI: the 5° start over one orbit (Debug + ASan: the sweeps dominate);
