@@ -14,7 +14,7 @@ target_link_libraries(adcs_fw_selftest_float PUBLIC adcs_fw_common)
 
 adcs_flight_library(adcs_fw_adcs1 adcs1/adcs1_app.cpp)
 target_link_libraries(adcs_fw_adcs1 PUBLIC adcs_fw_common adcs_drivers adcs_bdot)
-adcs_flight_library(adcs_fw_adcs2 adcs2/adcs2_app.cpp adcs2/estimation_task.cpp adcs2/pointing_task.cpp
+adcs_flight_library(adcs_fw_adcs2 adcs2/adcs2_app.cpp adcs2/estimation_task.cpp adcs2/pointing_task.cpp adcs2/lqr_schedule.cpp
                     adcs2/sensor_diag.cpp)
 target_link_libraries(adcs_fw_adcs2 PUBLIC adcs_fw_common adcs_drivers adcs_bdot adcs_pointing
   adcs_drivers_float adcs_est_attitude adcs_est_sgp4 adcs_est_igrf adcs_est_sun adcs_est_sunsensor adcs_est_frames adcs_est_time)

@@ -10,7 +10,7 @@ LqrConfig LqrConfig::designed() {
   c.q_theta = 1.0F;
   c.q_omega = 1.0e4F;
   c.r_m = 1.0e5F;
-  c.handover_rad = 0.35F;  // 20°
+  c.handover_rad = 0.70F;  // 40°: estimator-in-the-loop pointing_nadir (docs/POINTING.md "Session 6")
   c.step_s = 10.0F;
   c.horizon_steps = 300;
   c.n_rad_s = 1.0854e-3F;  // 630 km circular: √(μ / a³)

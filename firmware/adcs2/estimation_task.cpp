@@ -5,6 +5,7 @@
 #include "estimation/attitude/ukf_tuning.hpp"
 #include "estimation/attitude/wahba.hpp"
 #include "estimation/frames/ecef.hpp"
+#include "estimation/frames/orbit_frame.hpp"
 #include "estimation/sun/eclipse.hpp"
 #include "estimation/sun/sun.hpp"
 #include "estimation/sunsensor/albedo_pipeline.hpp"
@@ -103,16 +104,37 @@ void EstimationTask::sample_gyro(TimeUs now_us) {
   ++tm_.gyro_samples;
 }
 
+std::uint8_t EstimationTask::orbit_field(const est::JulianDate& utc, math::Vec3d& r_km, math::Vec3d& v_km_s,
+                                         double& gmst, math::Vec3f& b_N_nT, est::Sgp4Error* sgp4_error) const {
+  const est::Sgp4Error e = sgp4_.propagate_jd(utc.day, utc.frac, r_km, v_km_s);
+  if (sgp4_error != nullptr) *sgp4_error = e;
+  if (e != est::Sgp4Error::None) return 1u;
+  gmst = est::gmst82_rad(utc);  // UT1 ≈ UTC (|DUT1| < 0.9 s: 0.004° of Earth rotation)
+  const math::Mat3f dcm_EN = est::dcm_EN<float>(float(gmst));
+  const math::Vec3f r_N_m = (r_km * 1000.0).cast<float>();
+  const Result<math::Vec3f> b_E = igrf_.field_ecef_nT(dcm_EN * r_N_m);
+  if (!b_E.ok()) return 4u;
+  b_N_nT = dcm_EN.transpose() * b_E.value();
+  return 0u;
+}
+
+Status EstimationTask::predict_field_O_T(TimeUs t_us, math::Vec3f& b_O_T) const {
+  if (!models_valid()) return Status::NotReady;
+  const est::JulianDate utc = add_us(cfg_.utc_at_t0, std::int64_t(t_us) - std::int64_t(cfg_.t0_us));
+  math::Vec3d r_km, v_km_s;
+  double gmst = 0.0;
+  math::Vec3f b_N_nT;
+  if (orbit_field(utc, r_km, v_km_s, gmst, b_N_nT) != 0u) return Status::InvalidArgument;
+  const Result<math::Mat3f> o = est::dcm_ON<float>(r_km.cast<float>(), v_km_s.cast<float>());
+  if (!o.ok()) return Status::InvalidArgument;
+  b_O_T = o.value() * b_N_nT * 1e-9F;
+  return Status::Ok;
+}
+
 bool EstimationTask::models(TimeUs now_us) {
   const est::JulianDate utc = add_us(cfg_.utc_at_t0, std::int64_t(now_us) - std::int64_t(cfg_.t0_us));
-  math::Vec3d r_km, v_km_s;
-  const est::Sgp4Error e = sgp4_.propagate_jd(utc.day, utc.frac, r_km, v_km_s);
-  tm_.sgp4_error = std::uint8_t(e);
   tm_.model_faults = 0;
-  if (e != est::Sgp4Error::None) {
-    tm_.model_faults = 1u;
-    return false;
-  }
+  tm_.sgp4_error = 0;
   if (utc.day != igrf_day_) {
     if (!ok(igrf_.set_date(decimal_year(utc)))) {
       tm_.model_faults = 2u;
@@ -120,18 +142,15 @@ bool EstimationTask::models(TimeUs now_us) {
     }
     igrf_day_ = utc.day;
   }
-  const double gmst = est::gmst82_rad(utc);  // UT1 ≈ UTC (|DUT1| < 0.9 s: 0.004° of Earth rotation)
-  const math::Mat3f dcm_EN = est::dcm_EN<float>(float(gmst));
+  math::Vec3d r_km, v_km_s;
+  double gmst = 0.0;
+  est::Sgp4Error e = est::Sgp4Error::None;
+  tm_.model_faults = orbit_field(utc, r_km, v_km_s, gmst, b_N_nT_, &e);
+  tm_.sgp4_error = std::uint8_t(e);
+  if (tm_.model_faults != 0u) return false;
   r_N_km_ = r_km.cast<float>();
   v_N_km_s_ = v_km_s.cast<float>();
   gmst_rad_ = float(gmst);
-  const math::Vec3f r_N_m = (r_km * 1000.0).cast<float>();
-  const Result<math::Vec3f> b_E = igrf_.field_ecef_nT(dcm_EN * r_N_m);
-  if (!b_E.ok()) {
-    tm_.model_faults = 4u;
-    return false;
-  }
-  b_N_nT_ = dcm_EN.transpose() * b_E.value();
   const est::JulianDate tt = add_us(utc, (std::int64_t(cfg_.tai_minus_utc_s) * 1000000LL) + 32184000LL);
   const est::SunVector sv = est::sun_N(tt);
   sun_N_ = sv.sHat.cast<float>();

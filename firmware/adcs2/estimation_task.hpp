@@ -205,9 +205,20 @@ class EstimationTask {
   const math::Vec3f& model_v_N_km_s() const { return v_N_km_s_; }
   float model_gmst_rad() const { return gmst_rad_; }
   bool models_valid() const { return configured_ && tm_.steps > 0 && tm_.model_faults == 0; }
+  /// A magnetometer reading [nT] as the filter uses it: minus the estimated bias, rotated by
+  /// the estimated alignment once valid (est::MagAlignment::correct).
+  math::Vec3f corrected_field_B_nT(const math::Vec3f& raw_B_nT) const { return align_.correct(raw_B_nT, tm_.mag_bias_B_nT); }
+  /// Onboard field model [T] in the orbit frame O (estimation/frames/orbit_frame.hpp) at board
+  /// time t_us: SGP4 + GMST + IGRF with the coefficients of the current day (the secular change
+  /// over a prediction horizon is negligible). The LQR's field prediction (PointingTask).
+  /// NotReady before the models ran; InvalidArgument if a model fails at t_us.
+  [[nodiscard]] Status predict_field_O_T(TimeUs t_us, math::Vec3f& b_O_T) const;
 
  private:
   bool models(TimeUs now_us);
+  /// SGP4 → r, v (TEME), GMST and the IGRF field in N at utc; returns model_faults bits (0 ok).
+  std::uint8_t orbit_field(const est::JulianDate& utc, math::Vec3d& r_km, math::Vec3d& v_km_s, double& gmst,
+                           math::Vec3f& b_N_nT, est::Sgp4Error* sgp4_error = nullptr) const;
   void measure_sun(TimeUs now_us);
   bool tilted_cosines(const drivers::SunPanelsSample& p, float (&c)[est::sun::kTiltedCells]);
   void sample_residual(const est::UkfInput<float>& in, Status s, const math::Vec3f& fed_B);

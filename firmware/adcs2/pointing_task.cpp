@@ -26,11 +26,20 @@ PointingTask::PointingTask() : cfg_(cp::PointingConfig::designed()) {
   // Sun pointing: the −z face (patch-antenna side, away from the camera) at the Sun, +x_B
   // towards the orbit normal (docs/POINTING.md "Firmware").
   (void)sun_.configure(cp::Vec3f(0.0F, 0.0F, -1.0F), cp::Vec3f(1.0F, 0.0F, 0.0F));
+  (void)lqr_.configure(cp::LqrConfig::designed(), cfg_.inertia_B);
 }
 
 Status PointingTask::configure(const cp::PointingConfig& cfg) {
   const Status s = cp::validate(cfg);
-  if (ok(s)) cfg_ = cfg;
+  if (!ok(s)) return s;
+  if (!ok(lqr_.configure(lqr_.config(), cfg.inertia_B))) return Status::InvalidArgument;
+  cfg_ = cfg;
+  return s;
+}
+
+Status PointingTask::configure_lqr(const cp::LqrConfig& lc, bool enabled) {
+  const Status s = lqr_.configure(lc, cfg_.inertia_B);
+  if (ok(s)) lqr_enabled_ = enabled;
   return s;
 }
 
@@ -76,6 +85,7 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   out_.saturated_axes = 0;
   tm_.point_ref = params.point_ref;
   tm_.saturated_axes = 0;
+  tm_.lqr = false;
   if (!active) {
     tm_.state = PointState::Inactive;
     integ_.reset();
@@ -109,12 +119,11 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   cp::PointingInput in;
   in.q_BN = e.value.q_BN;
   in.omega_BN_B = e.value.omega_BN_B;
-  // Field in B: the voted measurement minus the estimated magnetometer bias while fresh,
-  // otherwise the onboard model rotated by the estimate.
-  const EstimationTelemetry& et = est.telemetry();
+  // Field in B: the voted measurement corrected as the filter corrects it (bias, alignment)
+  // while fresh, otherwise the onboard model rotated by the estimate.
   if (mag.b_valid) {
     const math::Vec3f b_nT(float(mag.b_B_nT[0]), float(mag.b_B_nT[1]), float(mag.b_B_nT[2]));
-    in.b_B_uT = (b_nT - et.mag_bias_B_nT) * 1e-3F;
+    in.b_B_uT = est.corrected_field_B_nT(b_nT) * 1e-3F;
   } else {
     in.b_B_uT = math::rotate(e.value.q_BN, est.model_field_N_nT()) * 1e-3F;
   }
@@ -123,7 +132,12 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   if (est.residual_dipole().valid) in.m_res_B = est.residual_dipole().value;  // compensated with the magnet
   in.t_us = now_us;
   in.valid = true;
-  out_ = cp::pointing_step(cfg_, in, ref_, &integ_);
+  const bool nadir = params.point_ref == 3;
+  if (lqr_enabled_ && nadir) lqr_.step(now_us, est);
+  const cp::LqrGainTable* table = lqr_enabled_ && nadir ? lqr_.table(now_us) : nullptr;
+  out_ = table != nullptr ? cp::lqr_pointing_step(cfg_, lqr_.config(), *table, in, ref_, &integ_)
+                          : cp::pointing_step(cfg_, in, ref_, &integ_);
+  tm_.lqr = table != nullptr && out_.error_rad <= lqr_.config().handover_rad;
   tm_.error_rad = out_.error_rad;
   tm_.saturated_axes = out_.saturated_axes;
   tm_.state = out_.m_B.valid ? PointState::Active : PointState::NoField;

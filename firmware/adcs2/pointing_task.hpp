@@ -5,7 +5,10 @@
 //        4 Sun, 5/6 the user slots ref_q15 as inertial holds), re-read every step so a
 //        POINT_REF / parameter telecommand takes effect within a second; the projected-PD law
 //        (control/pointing/controller.hpp) on the estimate q_BN, omega_BN_B, the measured field
-//        (minus the estimated magnetometer bias) and the onboard orbit → coil dipole.
+//        (minus the estimated magnetometer bias) and the onboard orbit → coil dipole. With
+//        the LQR law (configure_lqr, the default) the nadir reference (3) uses the
+//        time-varying LQR (control/pointing/lqr.hpp) whenever LqrSchedule has a gain for now
+//        and the error is below its handover angle, the PD otherwise.
 //   10 Hz (control slot): the app hands dipole() to the detumble chain's scaling / PWM /
 //        measurement-window path (DetumbleChain::set_external_dipole) while in POINTING.
 // Invalid estimate, orbit, field or reference: dipole invalid (the chain drives zero) and
@@ -18,9 +21,11 @@
 #include "common/core/status.hpp"
 #include "control/pointing/controller.hpp"
 #include "control/pointing/ground_station.hpp"
+#include "control/pointing/lqr.hpp"
 #include "control/pointing/reference.hpp"
 #include "control/pointing/sun_pointing.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
+#include "firmware/adcs2/lqr_schedule.hpp"
 #include "firmware/common/detumble_chain.hpp"
 #include "modes/adcs_params.hpp"
 
@@ -42,6 +47,7 @@ struct PointingTelemetry {
   float error_rad = 0.0F;                  //!< [rad] estimated pointing error (estimate vs reference)
   float elevation_rad = 0.0F;              //!< [rad] ground-station refs: elevation of the satellite
   std::uint8_t saturated_axes = 0;         //!< bit i: coil axis i at its limit
+  bool lqr = false;                        //!< the last dipole came from the LQR law
   std::uint32_t steps = 0, active_steps = 0;
 };
 
@@ -51,6 +57,11 @@ class PointingTask {
   /// Controller gains, inertia, magnet and limits (default PointingConfig::designed()).
   [[nodiscard]] Status configure(const control::pointing::PointingConfig& cfg);
   const control::pointing::PointingConfig& config() const { return cfg_; }
+  /// Nadir law: enabled = time-varying LQR with lc (default LqrConfig::designed()), otherwise
+  /// the PD alone. InvalidArgument (nothing changes): lc refused by LqrSchedule::configure.
+  [[nodiscard]] Status configure_lqr(const control::pointing::LqrConfig& lc, bool enabled);
+  bool lqr_enabled() const { return lqr_enabled_; }
+  const LqrSchedule& lqr_schedule() const { return lqr_; }
 
   /// 1 Hz: active = the mode decision's controller is Advanced (POINTING) and the coils may
   /// be driven. Reads the reference id and sites from params each call.
@@ -72,6 +83,8 @@ class PointingTask {
   std::uint8_t integ_ref_ = 0;
 
   control::pointing::PointingConfig cfg_{};
+  LqrSchedule lqr_{};
+  bool lqr_enabled_ = true;
   control::pointing::GroundStationReference site_[2]{};
   std::int32_t site_lat_e7_[2] = {0, 0}, site_lon_e7_[2] = {0, 0};
   bool site_ok_[2] = {false, false};

@@ -64,12 +64,14 @@ class Node final : public FirmwareNode {
     wc_rad_s_ = wc_rad_s;
     apply_bdot();
   }
-  /// Scenario firmware.pointing_kp / pointing_kd (> 0 replaces the designed gain; ADCS2),
-  /// kept and applied again at every boot.
-  void configure_pointing(double kp, double kd, const std::optional<math::Vec3d>& ki_B) {
+  /// Scenario firmware.pointing_kp / pointing_kd (> 0 replaces the designed gain; ADCS2) and
+  /// firmware.pointing_law (lqr: the nadir LQR of PointingTask), kept and applied again at
+  /// every boot.
+  void configure_pointing(double kp, double kd, const std::optional<math::Vec3d>& ki_B, bool lqr) {
     kp_ = kp;
     kd_ = kd;
     ki_B_ = ki_B;
+    lqr_ = lqr;
     apply_pointing();
   }
   const char* name() const override { return name_; }
@@ -182,6 +184,8 @@ class Node final : public FirmwareNode {
 
   void apply_pointing() {
     if constexpr (std::is_same_v<App, fw::Adcs2App>) {
+      if (!ok(app_->pointing().configure_lqr(control::pointing::LqrConfig::designed(), lqr_)))
+        throw std::invalid_argument(std::string(name_) + ": LQR configuration refused");
       if (kp_ <= 0.0 && kd_ <= 0.0 && !ki_B_) return;
       control::pointing::PointingConfig c = control::pointing::PointingConfig::designed();
       if (kp_ > 0.0) c.kp = static_cast<float>(kp_);
@@ -256,6 +260,7 @@ class Node final : public FirmwareNode {
   double wc_rad_s_ = 0.0;
   double kp_ = 0.0, kd_ = 0.0;  //!< pointing gain overrides (0: designed)
   std::optional<math::Vec3d> ki_B_;
+  bool lqr_ = true;  //!< firmware.pointing_law = "lqr"
   TimeUs power_back_us_ = 0;
   TimeUs hang_until_us_ = 0;
   std::uint32_t cycles_before_ = 0;
@@ -274,7 +279,7 @@ std::unique_ptr<FirmwareNode> make(const char* name, double mW, const SimBoardCo
                                    const Scenario& s, const NodeOptions& o) {
   auto n = std::make_unique<Node<App>>(name, mW, cfg, act, o);
   n->configure_bdot(s.bdot_preset, s.bdot_wc_rad_s);
-  n->configure_pointing(s.pointing_kp, s.pointing_kd, s.pointing_ki_B);
+  n->configure_pointing(s.pointing_kp, s.pointing_kd, s.pointing_ki_B, s.pointing_law == "lqr");
   return n;
 }
 

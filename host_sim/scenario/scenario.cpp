@@ -161,6 +161,8 @@ void read_devices(TomlReader& r, Scenario& s) {
   }
   if (!(s.pointing_kp >= 0.0 && s.pointing_kp <= 1e-3)) r.fail("firmware.pointing_kp", "must be in [0, 1e-3] N m/rad (0: the designed gain)");
   if (!(s.pointing_kd >= 0.0 && s.pointing_kd <= 1e-1)) r.fail("firmware.pointing_kd", "must be in [0, 0.1] N m s/rad (0: the designed gain)");
+  s.pointing_law = r.string("firmware.pointing_law", s.pointing_law);
+  if (s.pointing_law != "lqr" && s.pointing_law != "pd") r.fail("firmware.pointing_law", "expected \"lqr\" or \"pd\"");
   s.residual_dipole_estimation = r.boolean("firmware.residual_dipole_estimation", s.residual_dipole_estimation);
   s.albedo_compensation = r.string("firmware.albedo_compensation", s.albedo_compensation);
   if (s.albedo_compensation != "zonal" && s.albedo_compensation != "uniform" && s.albedo_compensation != "off")

@@ -96,6 +96,7 @@ struct Scenario {
   double pointing_kp = 0.0;       //!< [N m/rad] > 0 overrides PointingConfig::designed() k_p (ADCS2)
   double pointing_kd = 0.0;       //!< [N m s/rad] > 0 overrides its k_d
   std::optional<math::Vec3d> pointing_ki_B;  //!< [N m/(rad s)] set: overrides its per-axis k_i
+  std::string pointing_law = "lqr";  //!< firmware.pointing_law: ADCS2 nadir law "lqr" (PointingTask default) | "pd"
   bool residual_dipole_estimation = true;  //!< firmware.residual_dipole_estimation: ADCS2 EstimationConfig::residual_dipole
   std::string albedo_compensation = "zonal";  //!< firmware.albedo_compensation: ADCS2 onboard albedo "zonal" | "uniform" (ρ 0.3) | "off"
   double trust_sigma_deg = 1.2;   //!< firmware.trust_sigma_deg: ADCS2 EstimationConfig::trust_sigma_rad [deg]

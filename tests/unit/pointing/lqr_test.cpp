@@ -159,7 +159,7 @@ TEST(PointingLqr, GainTableLookupAndInvalidInput) {
   EXPECT_FALSE(table.valid);
 }
 
-// Truth-state harness (pointing_sim.hpp): the LQR (PD above the 20° handover) against the PD
+// Truth-state harness (pointing_sim.hpp): the LQR (PD above the 40° handover) against the PD
 // preset from random detumbled starts and from 5° off the orbit frame (docs/POINTING.md
 // "Session 5"). CI: the 5° start over one orbit (Debug + ASan: the sweeps dominate);
 // ADCS_VERIFY=1: also seeds 1-20 from random detumbled starts, 3 orbits (summary lines). ADCS_LQR_WEIGHTS
