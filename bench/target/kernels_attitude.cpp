@@ -1,7 +1,12 @@
 // Attitude-estimator kernels (ADCS2, float on the FPU): UKF step without / with bias states
-// (13 / 25 sigma points, one RK4 sub-step, 9 measurements), Wahba SVD, TRIAD.
+// (13 / 25 sigma points, one RK4 sub-step, 9 measurements), Wahba SVD, TRIAD; the nadir LQR
+// work of firmware/adcs2/lqr_schedule (one field prediction, one 300-step Riccati sweep).
 // Same inputs as bench/host/bench_attitude.cpp.
 #include "bench/target/kernels.hpp"
+
+#include <cmath>
+
+#include "control/pointing/lqr.hpp"
 #include "estimation/attitude/attitude_ukf.hpp"
 #include "estimation/attitude/triad.hpp"
 #include "estimation/attitude/ukf_tuning.hpp"
@@ -135,6 +140,33 @@ void est_gyro(void* c) {
   do_not_optimize(x.task.telemetry());
 }
 
+/// One onboard field prediction in O (LqrSchedule does kLqrSamplesPerStep per 1 Hz step).
+void lqr_predict(void* c) {
+  auto& x = *static_cast<CycleCtx*>(c);
+  Vec3f b_O;
+  const Status s = x.task.predict_field_O_T(x.t_us + 600000000u, b_O);
+  do_not_optimize(s);
+  do_not_optimize(b_O);
+}
+
+/// One full Riccati sweep of the preset (300 steps → 32 gains), once per table (160 s).
+struct SweepCtx {
+  control::pointing::LqrGainTable table;
+};
+SweepCtx g_sweep;
+
+void lqr_sweep_k(void* c) {
+  auto& x = *static_cast<SweepCtx*>(c);
+  const auto field = [](int k) {
+    const float a = 0.002f * float(k);
+    return Vec3f(2.0e-5f * std::cos(a), 5.0e-6f, 3.0e-5f * std::sin(a));
+  };
+  const Status s = control::pointing::lqr_sweep(control::pointing::LqrConfig::designed(),
+                                                Vec3f(0.0022f, 0.0022f, 0.0017f), 0, field, x.table);
+  do_not_optimize(s);
+  do_not_optimize(x.table.K[0]);
+}
+
 template <bool kBias>
 void ukf_step(void* c) {
   auto& x = *static_cast<UkfCtx<kBias>*>(c);
@@ -186,9 +218,11 @@ void run_attitude_kernels(TargetBench& b, hal::Console& out) {
   if (g_cycle.ok) {
     b.run({"estimation_cycle_1hz_f32", &est_cycle, &g_cycle, 10});
     b.run({"estimation_gyro_sample", &est_gyro, &g_cycle, 50});
+    b.run({"lqr_field_prediction_f32", &lqr_predict, &g_cycle, 10});
   } else {
     out.print("BENCH_ERROR estimation cycle setup\n");
   }
+  b.run({"lqr_sweep_300_f32", &lqr_sweep_k, &g_sweep, 2});
   b.run({"wahba_svd_f32", &wahba, &g_point, 100});
   b.run({"triad_f32", &triad_k, &g_point, 200});
 }

@@ -71,13 +71,13 @@ TEST(SimPointing, NadirWithEstimatorInTheLoop) {
   report("H.nadir.acquisition_time", num(j["acquisition_time_s"]), "s", "(after the POINTING entry)", true);
   report("H.nadir.knowledge_error_p95", num(j["pointing_knowledge_error_deg"]["p95"]), "deg", "(estimate vs truth)", true);
   report("H.nadir.control_error_p95", num(j["pointing_control_error_deg"]["p95"]), "deg", "(estimate vs reference)", true);
-  // Asserted: what works. Since the UKF gets the coil dipole (UkfInput::dipole_B) and the
-  // Table B.2 inertia in B, the loop acquires (20 396 s, 3.4 orbits after entry) and holds the
-  // per-axis Euler requirement; the angle 2σ (13.1° / 11.1°) misses 10° sunlit: regression
-  // bounds with margin, the limiting factor in docs/POINTING.md "Gains".
+  // Asserted: what works. With the firmware's time-varying LQR below 40° (session 6) the loop
+  // acquires 3 577 s after entry and meets the requirement (2σ 5.89° sunlit / 6.67° eclipse,
+  // Euler ≤ 5.96°); the 5° sunlit goal is missed (docs/POINTING.md "Session 6"). The
+  // acquisition is chaotic (Monte Carlo: 9 000–21 000 s), hence the loose time bound.
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
   EXPECT_LE(num(j["acquisition_time_s"]), 25000.0);
-  EXPECT_LE(s2, 16.0);
+  EXPECT_LE(s2, 10.0);  // the requirement
   EXPECT_LE(e2, 15.0);  // the eclipse requirement
   EXPECT_LE(ek, 15.0);
   EXPECT_LE(pw, 65.0);
@@ -105,7 +105,7 @@ TEST(SimPointing, NadirHoldFromTheReference) {
   const double h2 = num(e["two_sigma"]);
   report("H.nadir_hold.two_sigma", h2, "deg", "<= 5 (goal sunlit)", h2 <= 5.0);
   if (!std::getenv("ADCS_POINT_SHORT")) {
-    EXPECT_LE(h2, 16.0);  // 12.98 measured (session 3: 153)
+    EXPECT_LE(h2, 10.0);  // 7.88 measured with the LQR (PD: 13.77; session 3: 153)
   }
   EXPECT_LE(num(j["pointing_knowledge_error_deg"]["p95"]), 12.0);  // the estimator keeps up (6000 s run: 6.2; the first 100 s ~11)
 }
