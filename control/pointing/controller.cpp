@@ -25,11 +25,22 @@ PointingConfig PointingConfig::designed() {
   return c;
 }
 
+PointingConfig PointingConfig::tracking() {
+  PointingConfig c = designed();
+  constexpr float kWn = 0.04F, kZeta = 0.8F, kJ = 0.0022F;  // [rad/s], [-], [kg m²] (J_x = J_y)
+  c.kp = kJ * kWn * kWn;
+  c.kd = 2.0F * kZeta * kJ * kWn;
+  c.ki_B = Vec3f::Zero();
+  c.integral_max_Nm = 0.0F;
+  c.rate_limit_rad_s = 0.0052F;  // 0.3°/s relative: with the pass's 0.72°/s below ω_hys2 = 1°/s
+  return c;
+}
+
 Status validate(const PointingConfig& c) {
   const bool ok = c.kp >= 0.0F && c.kd >= 0.0F && c.duty > 0.0F && c.duty <= 1.0F &&
                   c.b_min_uT > 0.0F && (c.inertia_B.array() > 0.0F).all() &&
                   (c.m_max_B.array() >= 0.0F).all() && c.m_pm_B.allFinite() && (c.ki_B.array() >= 0.0F).all() &&
-                  c.integral_max_Nm >= 0.0F && c.integral_window_rad >= 0.0F;
+                  c.integral_max_Nm >= 0.0F && c.integral_window_rad >= 0.0F && c.rate_limit_rad_s >= 0.0F;
   return ok ? Status::Ok : Status::InvalidArgument;
 }
 
@@ -99,7 +110,16 @@ PointingOutput pointing_step(const PointingConfig& cfg, const PointingInput& in,
   const Vec3f& w = in.omega_BN_B;
   const Vec3f ff = w.cross(J.cwiseProduct(w)) +
                    J.cwiseProduct(c_BR * ref.value.omega_dot_RN_R - w_BR.cross(w_R_B));
-  out.tau_des_B = -cfg.kp * dth - cfg.kd * w_BR + ff;
+  // −k_p δθ − k_d ω_BR = −k_d (ω_BR − ω_cmd), ω_cmd = −(k_p/k_d) δθ; with a rate limit ω_cmd is
+  // clamped in norm, so large errors are closed at a bounded relative rate.
+  Vec3f w_cmd = -cfg.kp * dth;
+  if (cfg.rate_limit_rad_s > 0.0F && cfg.kd > 0.0F) {
+    w_cmd /= cfg.kd;
+    const float n = w_cmd.norm();
+    if (n > cfg.rate_limit_rad_s) w_cmd *= cfg.rate_limit_rad_s / n;
+    w_cmd *= cfg.kd;
+  }
+  out.tau_des_B = w_cmd - cfg.kd * w_BR + ff;
   if (integ != nullptr && (cfg.ki_B.array() > 0.0F).any()) {
     advance_integral(cfg, dth, out.error_rad, in.t_us, *integ);
     out.tau_des_B += integ->tau_i_B;

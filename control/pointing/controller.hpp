@@ -3,6 +3,7 @@
 //   q_BR = attitude_error(q_BN, q_RN), δθ = 2 vec(q_BR) (w ≥ 0),
 //   ω_BR_B = ω_BN_B − C_BR ω_RN_R,
 //   τ_des = −k_p δθ − k_d ω_BR_B + ω_BN × J ω_BN + J (C_BR ω̇_RN_R − ω_BR × C_BR ω_RN_R)
+//           (with rate_limit_rad_s > 0: −k_p δθ → k_d sat(−(k_p/k_d) δθ), a clamped rate command)
 //           − τ_gg,  τ_gg = 3 μ/|r|³ r̂_B × J r̂_B (gravity gradient, Wie 2008 Eq. 6.30; the
 //           Table B.2 inertia makes nadir pointing pitch-unstable under τ_gg, J_x < J_z)
 //   m_des = b × τ_des / |b|²  (the torque m × b is then the part of τ_des ⊥ b;
@@ -36,11 +37,20 @@ struct PointingConfig {
   Vec3f ki_B = Vec3f::Zero();
   float integral_max_Nm = 0.0F;              //!< [N m] per-axis clamp of the integral torque
   float integral_window_rad = 0.0F;          //!< [rad] integrate only while the error is below
+  //! [rad/s] > 0: the proportional term acts as a rate command −(k_p/k_d) δθ clamped to this
+  //! norm (large errors closed at a bounded rate); 0: plain PD
+  float rate_limit_rad_s = 0.0F;
 
   /// Designed preset: Table B.2 inertia, magnet 0.003 A m² along −z (Table 3.6),
   /// m_max = 0.0222 A m² (control/bdot presets, Table 3.8), duty 0.88, gains of
   /// docs/POINTING.md.
   static PointingConfig designed();
+  /// Ground-station pass preset (docs/POINTING.md "Session 6: passes"): designed() with a
+  /// high-bandwidth PD, ω_n = 0.04 rad/s, ζ = 0.8 on the Table B.2 inertia (k_p = J ω_n²,
+  /// k_d = 2ζJω_n), no integral, the relative rate command clamped to 0.3°/s. Outside the
+  /// averaging bound: meant for the minutes of a pass, where the reference turns at up to
+  /// 0.72°/s (§6.6.2), not for a hold over orbits.
+  static PointingConfig tracking();
 };
 
 struct PointingInput {

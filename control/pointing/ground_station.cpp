@@ -59,14 +59,14 @@ bool GroundStationReference::frame(const Vec3f& r, const Vec3f& v, float gmst,
   return true;
 }
 
-StampedReference GroundStationReference::evaluate(const NavInput& nav) const {
+StampedReference GroundStationReference::evaluate(const NavInput& nav, float min_elevation_rad) const {
   StampedReference out;
   out.t_us = nav.t_us;
   if (!configured_ || !nav.valid) {
     return out;
   }
   out.value.elevation_rad = elevation_rad(nav.r_N_km, nav.gmst_rad);
-  if (!(out.value.elevation_rad >= site_.mask_rad)) {
+  if (!(out.value.elevation_rad >= min_elevation_rad)) {
     return out;
   }
   const Vec3f& r = nav.r_N_km;

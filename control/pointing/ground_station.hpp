@@ -33,7 +33,10 @@ class GroundStationReference {
   [[nodiscard]] Status configure(const GroundSite& site);
   /// Reference at nav's time; valid only if nav is valid and the elevation ≥ mask.
   /// value.elevation_rad is filled whenever nav is valid (also below the mask).
-  [[nodiscard]] StampedReference evaluate(const NavInput& nav) const;
+  [[nodiscard]] StampedReference evaluate(const NavInput& nav) const { return evaluate(nav, site_.mask_rad); }
+  /// Same with another elevation limit (PointingTask's pre-pass: the line of sight to a site
+  /// still below the mask, so the body is turned before AOS).
+  [[nodiscard]] StampedReference evaluate(const NavInput& nav, float min_elevation_rad) const;
   /// Elevation [rad] of the satellite seen from the site (no validity check).
   [[nodiscard]] float elevation_rad(const Vec3f& r_N_km, float gmst_rad) const;
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "control/pointing/boresight.hpp"
 #include "control/pointing/inertial_hold.hpp"
 #include "control/pointing/nadir.hpp"
 
@@ -13,6 +14,9 @@ namespace {
 constexpr float kE7ToRad = 1.745329252e-9F;   //!< [rad per 1e-7 deg]
 constexpr float kMaskRad = 0.174532925F;      //!< [rad] 10° elevation mask (issue H acceptance)
 constexpr float kQ15 = 1.0F / 32767.0F;
+//! [rad] ground-station refs below the mask: follow the line of sight from this elevation on
+//! (−30°: ≈ 4 min before a 10° AOS of a high pass at 630 km), nadir below it
+constexpr float kPrePassRad = -0.523598776F;
 
 /// User slot q_RN from Q15 (Table H.2 ref 5/6); a zero slot stays non-unit (invalid reference).
 math::Quatf slot_quaternion(const std::int16_t (&q)[4]) {
@@ -22,7 +26,7 @@ math::Quatf slot_quaternion(const std::int16_t (&q)[4]) {
 
 }  // namespace
 
-PointingTask::PointingTask() : cfg_(cp::PointingConfig::designed()) {
+PointingTask::PointingTask() : cfg_(cp::PointingConfig::designed()), cfg_track_(cp::PointingConfig::tracking()) {
   // Sun pointing: the −z face (patch-antenna side, away from the camera) at the Sun, +x_B
   // towards the orbit normal (docs/POINTING.md "Firmware").
   (void)sun_.configure(cp::Vec3f(0.0F, 0.0F, -1.0F), cp::Vec3f(1.0F, 0.0F, 0.0F));
@@ -34,6 +38,12 @@ Status PointingTask::configure(const cp::PointingConfig& cfg) {
   if (!ok(s)) return s;
   if (!ok(lqr_.configure(lqr_.config(), cfg.inertia_B))) return Status::InvalidArgument;
   cfg_ = cfg;
+  return s;
+}
+
+Status PointingTask::configure_tracking(const cp::PointingConfig& cfg) {
+  const Status s = cp::validate(cfg);
+  if (ok(s)) cfg_track_ = cfg;
   return s;
 }
 
@@ -85,7 +95,8 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   out_.saturated_axes = 0;
   tm_.point_ref = params.point_ref;
   tm_.saturated_axes = 0;
-  tm_.lqr = false;
+  tm_.law = PointLaw::None;
+  tm_.pass = PassPhase::None;
   if (!active) {
     tm_.state = PointState::Inactive;
     integ_.reset();
@@ -112,7 +123,29 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   if (params.point_ref != integ_ref_) integ_.reset();  // the integral belongs to one reference
   integ_ref_ = params.point_ref;
   ref_ = select(params.point_ref, params, nav);
-  if (!ref_.valid) {
+  // What the controller follows: the reference itself, except for a ground station below the
+  // mask: its line of sight from kPrePassRad on (turning before AOS), nadir otherwise.
+  cp::StampedReference ctrl = ref_;
+  PointLaw law = params.point_ref == 3 ? PointLaw::Nadir : PointLaw::Pd;
+  if (params.point_ref == 1 || params.point_ref == 2) {
+    law = PointLaw::Track;
+    tm_.pass = ref_.valid ? PassPhase::Pass : PassPhase::PrePass;
+    if (!ref_.valid && site_ok_[params.point_ref - 1]) {
+      ctrl = site_[params.point_ref - 1].evaluate(nav, kPrePassRad);
+      if (!ctrl.valid) {
+        ctrl = cp::nadir_reference(nav);
+        law = PointLaw::Nadir;
+        tm_.pass = PassPhase::Between;
+      }
+    }
+    if (law == PointLaw::Track) {
+      // Antenna boresight: the turn about the line of sight is left to the body (near the
+      // culmination over Aalborg the field is within ~20° of it: no torque about it).
+      ctrl = cp::boresight_reference(ctrl, e.value.q_BN);
+      if (ref_.valid) ref_ = ctrl;
+    }
+  }
+  if (!ctrl.valid) {
     tm_.state = PointState::NoReference;
     return;
   }
@@ -132,12 +165,20 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   if (est.residual_dipole().valid) in.m_res_B = est.residual_dipole().value;  // compensated with the magnet
   in.t_us = now_us;
   in.valid = true;
-  const bool nadir = params.point_ref == 3;
+  const bool nadir = law == PointLaw::Nadir;
   if (lqr_enabled_ && nadir) lqr_.step(now_us, est);
   const cp::LqrGainTable* table = lqr_enabled_ && nadir ? lqr_.table(now_us) : nullptr;
-  out_ = table != nullptr ? cp::lqr_pointing_step(cfg_, lqr_.config(), *table, in, ref_, &integ_)
-                          : cp::pointing_step(cfg_, in, ref_, &integ_);
-  tm_.lqr = table != nullptr && out_.error_rad <= lqr_.config().handover_rad;
+  if (law == PointLaw::Track) {
+    out_ = cp::pointing_step(cfg_track_, in, ctrl, nullptr);
+  } else if (table != nullptr) {
+    out_ = cp::lqr_pointing_step(cfg_, lqr_.config(), *table, in, ctrl, &integ_);
+    if (out_.error_rad <= lqr_.config().handover_rad) law = PointLaw::Lqr;
+  } else {
+    out_ = cp::pointing_step(cfg_, in, ctrl, &integ_);
+    law = PointLaw::Pd;
+  }
+  if (law == PointLaw::Nadir) law = PointLaw::Pd;  // the LQR handed over to the PD
+  tm_.law = law;
   tm_.error_rad = out_.error_rad;
   tm_.saturated_axes = out_.saturated_axes;
   tm_.state = out_.m_B.valid ? PointState::Active : PointState::NoField;

@@ -8,7 +8,11 @@
 //        (minus the estimated magnetometer bias) and the onboard orbit → coil dipole. With
 //        the LQR law (configure_lqr, the default) the nadir reference (3) uses the
 //        time-varying LQR (control/pointing/lqr.hpp) whenever LqrSchedule has a gain for now
-//        and the error is below its handover angle, the PD otherwise.
+//        and the error is below its handover angle, the PD otherwise. Ground-station refs
+//        (1, 2) use the pass PD (PointingConfig::tracking()): above the mask on the site's
+//        reference; below it, from the pre-pass elevation (−30°) on the same line of sight, so
+//        the body has turned before AOS; further below, nadir (as reference 3). reference()
+//        stays the masked one (undefined below the mask), which the pass metrics score.
 //   10 Hz (control slot): the app hands dipole() to the detumble chain's scaling / PWM /
 //        measurement-window path (DetumbleChain::set_external_dipole) while in POINTING.
 // Invalid estimate, orbit, field or reference: dipole invalid (the chain drives zero) and
@@ -41,13 +45,31 @@ enum class PointState : std::uint8_t {
   Active,        //!< dipole commanded
 };
 
+/// Law of the last step (telemetry).
+enum class PointLaw : std::uint8_t {
+  None = 0,  //!< no command
+  Pd,        //!< the projected PD (PointingConfig of configure())
+  Lqr,       //!< the time-varying nadir LQR (below its handover)
+  Track,     //!< the pass PD (configure_tracking()): ground-station line of sight
+  Nadir,     //!< internal: nadir, LQR or PD decided by the gain schedule
+};
+
+/// Ground-station refs (1, 2): where in the pass the task is (telemetry).
+enum class PassPhase : std::uint8_t {
+  None = 0,  //!< not a ground-station reference
+  Between,   //!< site below the pre-pass elevation: nadir
+  PrePass,   //!< below the mask, above the pre-pass elevation: line of sight before AOS
+  Pass,      //!< above the mask: tracking (the reference() is valid)
+};
+
 struct PointingTelemetry {
   PointState state = PointState::Inactive;
   std::uint8_t point_ref = 0;              //!< reference id used in the last step
   float error_rad = 0.0F;                  //!< [rad] estimated pointing error (estimate vs reference)
   float elevation_rad = 0.0F;              //!< [rad] ground-station refs: elevation of the satellite
   std::uint8_t saturated_axes = 0;         //!< bit i: coil axis i at its limit
-  bool lqr = false;                        //!< the last dipole came from the LQR law
+  PointLaw law = PointLaw::None;            //!< law of the last dipole
+  PassPhase pass = PassPhase::None;        //!< ground-station refs: phase of the pass
   std::uint32_t steps = 0, active_steps = 0;
 };
 
@@ -57,6 +79,8 @@ class PointingTask {
   /// Controller gains, inertia, magnet and limits (default PointingConfig::designed()).
   [[nodiscard]] Status configure(const control::pointing::PointingConfig& cfg);
   const control::pointing::PointingConfig& config() const { return cfg_; }
+  /// Ground-station pass law (default PointingConfig::tracking()).
+  [[nodiscard]] Status configure_tracking(const control::pointing::PointingConfig& cfg);
   /// Nadir law: enabled = time-varying LQR with lc (default LqrConfig::designed()), otherwise
   /// the PD alone. InvalidArgument (nothing changes): lc refused by LqrSchedule::configure.
   [[nodiscard]] Status configure_lqr(const control::pointing::LqrConfig& lc, bool enabled);
@@ -83,6 +107,7 @@ class PointingTask {
   std::uint8_t integ_ref_ = 0;
 
   control::pointing::PointingConfig cfg_{};
+  control::pointing::PointingConfig cfg_track_{};
   LqrSchedule lqr_{};
   bool lqr_enabled_ = true;
   control::pointing::GroundStationReference site_[2]{};

@@ -119,6 +119,9 @@ TEST(SimPointing, GroundStationPassAalborg) {
   std::printf("aalborg pass: %s\n", g.dump().c_str());
   report("H.groundstation.two_sigma_above_mask", g2, "deg", "<= 10", g2 <= 10.0);
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
+  // Session 6 (pass law, pre-pass, boresight reference): 16.54° measured (before: 166°); the
+  // limit is the field geometry after the culmination (docs/POINTING.md "Session 6: passes").
+  EXPECT_LE(g2, 20.0);
 }
 
 TEST(SimPointing, SlewFromRestTowardsAalborgPass) {

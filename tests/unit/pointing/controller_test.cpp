@@ -176,3 +176,37 @@ TEST(RateGuard, TripsAfterPersistentHighRateOnly) {
 
 }  // namespace
 }  // namespace adcs::control::pointing
+
+namespace adcs::control::pointing {
+namespace {
+
+// Rate limit (PointingConfig::rate_limit_rad_s): inside the limit the law is the plain PD;
+// far outside, −k_p δθ is replaced by k_d times the clamped rate command.
+TEST(PointingController, RateLimitClampsTheProportionalTermOnly) {
+  PointingConfig plain = PointingConfig::tracking();
+  plain.rate_limit_rad_s = 0.0F;
+  const PointingConfig lim = PointingConfig::tracking();
+  ASSERT_GT(lim.rate_limit_rad_s, 0.0F);
+  ASSERT_EQ(validate(lim), Status::Ok);
+  const StampedReference ref = inertial_hold_reference(math::Quatf(), 0);
+  const math::Vec3f b(20, -10, 30), w(1e-3F, -2e-3F, 5e-4F);
+  // 1° about x: (k_p/k_d) δθ = 0.025 · 0.0175 rad/s < the 0.0052 rad/s limit: identical.
+  const math::Quatf small = math::from_axis_angle<float>(math::Vec3f::UnitX(), 0.01745F);
+  EXPECT_LT((pointing_step(plain, input(small, w, b), ref).tau_des_B -
+             pointing_step(lim, input(small, w, b), ref).tau_des_B).norm(), 1e-12F);
+  // 90° about (1, 1, 0): the proportional part has norm k_d · limit, along −δθ.
+  const math::Vec3f axis = math::Vec3f(1, 1, 0).normalized();
+  const math::Quatf big = math::from_axis_angle<float>(axis, 1.5708F);
+  const math::Vec3f zero = math::Vec3f::Zero();
+  const PointingOutput o = pointing_step(lim, input(big, zero, b), ref);
+  EXPECT_NEAR(o.tau_des_B.norm(), lim.kd * lim.rate_limit_rad_s, 1e-3F * lim.kd * lim.rate_limit_rad_s);
+  EXPECT_NEAR(o.tau_des_B.normalized().dot(-axis), 1.0F, 1e-5F);
+  // The plain PD at 90°: k_p |2 sin 45°| = 1.41 k_p, 5.4 × larger.
+  EXPECT_GT(pointing_step(plain, input(big, zero, b), ref).tau_des_B.norm(), 5.0F * o.tau_des_B.norm());
+  PointingConfig neg = lim;
+  neg.rate_limit_rad_s = -1.0F;
+  EXPECT_EQ(validate(neg), Status::InvalidArgument);
+}
+
+}  // namespace
+}  // namespace adcs::control::pointing

@@ -3,6 +3,10 @@
 // attitude and rate along a pass.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
+#include "control/pointing/boresight.hpp"
 #include "control/pointing/ground_station.hpp"
 #include "tests/unit/pointing/elevation_oracle.hpp"
 #include "tests/unit/pointing/orbit_helpers.hpp"
@@ -82,6 +86,53 @@ TEST(GroundStation, RateAndRateDerivativeMatchFiniteDifferences) {
   EXPECT_GT(wdot.norm(), 1e-7);
   EXPECT_LT((wdot_fd - wdot).norm(), 0.02 * wdot.norm() + 2e-8)
       << wdot_fd.transpose() << " vs " << wdot.transpose();
+}
+
+}  // namespace
+}  // namespace adcs::control::pointing
+
+namespace adcs::control::pointing {
+namespace {
+
+// Pre-pass evaluation below the mask, and the boresight reference (boresight.hpp): random
+// body attitudes and references, swing–twist against the direct angle between z_B and z_R.
+TEST(GroundStation, PrePassLimitAndBoresightReference) {
+  const auto& c = oracle::kElevationCases[4];  // 7.13° over Aalborg
+  NavInput n;
+  n.r_N_km = math::Vec3d(c.r_N_km[0], c.r_N_km[1], c.r_N_km[2]).cast<float>();
+  n.v_N_km_s = math::Vec3f(0, 7.5F, 0);
+  n.gmst_rad = static_cast<float>(c.gmst_rad);
+  n.valid = true;
+  const GroundStationReference g = make(0, 10.0F);
+  EXPECT_FALSE(g.evaluate(n).valid);                          // below the 10° mask
+  EXPECT_TRUE(g.evaluate(n, math::deg2rad(-30.0F)).valid);    // the pre-pass limit
+  EXPECT_FALSE(g.evaluate(n, math::deg2rad(7.2F)).valid);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> n01(0.0F, 1.0F);
+  for (int k = 0; k < 200; ++k) {
+    StampedReference ref;
+    ref.value.q_RN = math::normalized(math::Quatf{n01(rng), n01(rng), n01(rng), n01(rng)});
+    ref.value.omega_RN_R = math::Vec3f(n01(rng), n01(rng), n01(rng)) * 1e-3F;
+    ref.valid = true;
+    const math::Quatf q_BN = math::normalized(math::Quatf{n01(rng), n01(rng), n01(rng), n01(rng)});
+    const StampedReference b = boresight_reference(ref, q_BN);
+    ASSERT_TRUE(b.valid);
+    // z_R unchanged in N; the error has no twist; its angle is the angle between z_B and z_R.
+    const math::Vec3f zR = math::rotate(math::inverse(ref.value.q_RN), math::Vec3f::UnitZ());
+    const math::Vec3f zR2 = math::rotate(math::inverse(b.value.q_RN), math::Vec3f::UnitZ());
+    const math::Vec3f zB = math::rotate(math::inverse(q_BN), math::Vec3f::UnitZ());
+    EXPECT_LT((zR - zR2).norm(), 1e-5F);
+    const math::Quatf e = math::attitude_error(q_BN, b.value.q_RN);
+    EXPECT_NEAR(e.z, 0.0F, 1e-5F);
+    const float angle = 2.0F * std::atan2(e.vec().norm(), std::abs(e.w));
+    EXPECT_NEAR(angle, std::acos(std::fmax(-1.0F, std::fmin(1.0F, zB.dot(zR)))), 2e-3F);
+    // The rate is the same vector, in R' components.
+    const math::Vec3f w_N = math::rotate(math::inverse(ref.value.q_RN), ref.value.omega_RN_R);
+    const math::Vec3f w_N2 = math::rotate(math::inverse(b.value.q_RN), b.value.omega_RN_R);
+    EXPECT_LT((w_N - w_N2).norm(), 1e-8F);
+  }
+  StampedReference none;
+  EXPECT_FALSE(boresight_reference(none, math::Quatf()).valid);
 }
 
 }  // namespace
