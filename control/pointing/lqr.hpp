@@ -80,7 +80,7 @@ Mat36<T> lqr_riccati_step(const Mat6<T>& phi, const Mat63<T>& gam, const Mat6<T>
   // S = R + Γᵀ P Γ is 3×3 SPD (R > 0): Eigen's closed-form inverse. An LLT solve with this
   // 3×6 right-hand side goes through the blocked triangular solver, which allocates (the
   // ADCS2 image check found malloc).
-  const Mat36<T> K = S.inverse() * (gtp * phi);
+  Mat36<T> K = S.inverse() * (gtp * phi);
   const Mat6<T> P_prev = Q + phi.transpose() * P * (phi - gam * K);
   P = T(0.5) * (P_prev + P_prev.transpose());
   return K;

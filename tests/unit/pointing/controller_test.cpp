@@ -174,12 +174,6 @@ TEST(RateGuard, TripsAfterPersistentHighRateOnly) {
   EXPECT_EQ(g.configure(RateGuardConfig{0.0F, 3}), Status::InvalidArgument);
 }
 
-}  // namespace
-}  // namespace adcs::control::pointing
-
-namespace adcs::control::pointing {
-namespace {
-
 // Rate limit (PointingConfig::rate_limit_rad_s): inside the limit the law is the plain PD;
 // far outside, −k_p δθ is replaced by k_d times the clamped rate command.
 TEST(PointingController, RateLimitClampsTheProportionalTermOnly) {

@@ -43,13 +43,19 @@ TEST(GroundStation, ElevationAndLineOfSightMatchErfa) {
   }
 }
 
-TEST(GroundStation, MaskBoundary) {
-  const auto& c = oracle::kElevationCases[4];  // 7.13° over Aalborg
+/// The 7.13° case over Aalborg (below the 10° mask).
+NavInput low_pass_nav() {
+  const auto& c = oracle::kElevationCases[4];
   NavInput n;
   n.r_N_km = math::Vec3d(c.r_N_km[0], c.r_N_km[1], c.r_N_km[2]).cast<float>();
   n.v_N_km_s = math::Vec3f(0, 7.5F, 0);
   n.gmst_rad = static_cast<float>(c.gmst_rad);
   n.valid = true;
+  return n;
+}
+
+TEST(GroundStation, MaskBoundary) {
+  NavInput n = low_pass_nav();
   EXPECT_FALSE(make(0, 10.0F).evaluate(n).valid);
   EXPECT_FALSE(make(0, 7.2F).evaluate(n).valid);
   EXPECT_TRUE(make(0, 7.0F).evaluate(n).valid);
@@ -88,21 +94,10 @@ TEST(GroundStation, RateAndRateDerivativeMatchFiniteDifferences) {
       << wdot_fd.transpose() << " vs " << wdot.transpose();
 }
 
-}  // namespace
-}  // namespace adcs::control::pointing
-
-namespace adcs::control::pointing {
-namespace {
-
 // Pre-pass evaluation below the mask, and the boresight reference (boresight.hpp): random
 // body attitudes and references, swing–twist against the direct angle between z_B and z_R.
 TEST(GroundStation, PrePassLimitAndBoresightReference) {
-  const auto& c = oracle::kElevationCases[4];  // 7.13° over Aalborg
-  NavInput n;
-  n.r_N_km = math::Vec3d(c.r_N_km[0], c.r_N_km[1], c.r_N_km[2]).cast<float>();
-  n.v_N_km_s = math::Vec3f(0, 7.5F, 0);
-  n.gmst_rad = static_cast<float>(c.gmst_rad);
-  n.valid = true;
+  NavInput n = low_pass_nav();
   const GroundStationReference g = make(0, 10.0F);
   EXPECT_FALSE(g.evaluate(n).valid);                          // below the 10° mask
   EXPECT_TRUE(g.evaluate(n, math::deg2rad(-30.0F)).valid);    // the pre-pass limit
