@@ -30,7 +30,7 @@ done
 start=$EPOCHREALTIME
 set +e
 timeout --kill-after=10 "$timeout_s" qemu-system-x86_64 \
-  -machine pc -accel "${ADCS_VM_ACCEL:-tcg}" -m 512 -smp 1 -nographic -no-reboot -nic none \
+  -machine pc -accel "${ADCS_VM_ACCEL:-tcg}" -m 1024 -smp 1 -nographic -no-reboot -nic none \
   -kernel "$dir/vmlinuz" -initrd "$dir/initrd.gz" \
   -append "console=ttyS0 quiet panic=-1" </dev/null 2>&1 | tr -d '\r' | tee "$log"
 qemu_rc=${PIPESTATUS[0]}
