@@ -41,9 +41,8 @@ void LqrSchedule::start(TimeUs t0_us) {
 
 void LqrSchedule::step(TimeUs now_us, const EstimationTask& est) {
   if (!configured_) return;
-  const int pending = active_ == 0 ? 1 : 0;
   if (preparing_ && pending_ready_ && now_us >= pending_t0_us_) {
-    active_ = pending;
+    active_ = spare();
     preparing_ = false;
   }
   if (!preparing_) {
@@ -55,7 +54,6 @@ void LqrSchedule::step(TimeUs now_us, const EstimationTask& est) {
     }
     start(t0);
   }
-  const int slot = active_ == 0 ? 1 : 0;
   const std::int64_t step_us = std::int64_t(lc_.step_s * 1e6F);
   for (int i = 0; i < kLqrSamplesPerStep && filled_ < lc_.horizon_steps; ++i, ++filled_) {
     const TimeUs t = pending_t0_us_ + TimeUs(std::int64_t(filled_) * step_us);
@@ -66,7 +64,7 @@ void LqrSchedule::step(TimeUs now_us, const EstimationTask& est) {
     }
   }
   if (filled_ < lc_.horizon_steps || pending_ready_) return;
-  if (ok(cp::lqr_sweep(lc_, inertia_B_, pending_t0_us_, [this](int k) { return b_O_T_[k]; }, tables_[slot]))) {
+  if (ok(cp::lqr_sweep(lc_, inertia_B_, pending_t0_us_, [this](int k) { return b_O_T_[k]; }, tables_[spare()]))) {
     pending_ready_ = true;
     ++tm_.tables;
   } else {

@@ -48,6 +48,7 @@ class LqrSchedule {
 
  private:
   void start(TimeUs t0_us);
+  int spare() const { return active_ == 0 ? 1 : 0; }  //!< the table not in use: the pending one
   control::pointing::LqrConfig lc_{};
   math::Vec3f inertia_B_ = math::Vec3f::Ones();
   bool configured_ = false;
