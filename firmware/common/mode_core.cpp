@@ -5,15 +5,6 @@
 
 namespace adcs::fw {
 
-namespace {
-
-/// Magnetometer noise limit for the seed's sensor (3° angular 1σ ≈ 2 uT per axis at 36 uT,
-/// seed 001 §4.6.1): per-sample second difference² above 6·(6 uT)² — a healthy unit exceeds
-/// it with probability ~0.2 %, a unit with ≥ 10 uT noise in more than half of the samples.
-constexpr std::int64_t kMagNoiseD2Limit_nT2 = 6LL * 6000 * 6000;
-
-}  // namespace
-
 RamNvm::RamNvm() {
   for (std::uint8_t& b : mem_) b = 0xFF;  // erased, like a blank EEPROM
 }
@@ -45,7 +36,7 @@ modes::SupervisorConfig ModeCore::supervisor_config() const {
   c.board = board_;
   c.magnetorquer_set = cfg_.magnetorquer_set;
   c.drivers_enabled = cfg_.drivers_enabled;
-  c.mag.noise_d2_limit = kMagNoiseD2Limit_nT2;
+  c.mag.noise_d2_limit = modes::kMagNoiseD2Limit_nT2;
   if (board_ == modes::Board::Adcs2) c.gyro = modes::kAdcs2GyroHealth;
   return c;
 }

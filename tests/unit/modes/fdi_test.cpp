@@ -75,6 +75,48 @@ TEST(Fdi, HealthyHourNoFalseAlarm) {
   }
 }
 
+/// Samples [nT] of a |B| = b_nT field turning at 0.1 deg/s, with the seed's angular noise
+/// (per-axis σ = |B| sin 3°, seed 001 §4.6.1, host_sim/devices/magnetometer_model.hpp) plus
+/// extra_nT white noise; returns the sample index at which the monitor latched (or -1).
+int samples_until_mag_fault(SensorMonitor& m, double b_nT, double extra_nT, int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, std::hypot(b_nT * std::sin(3.0 * 3.14159265358979 / 180.0), extra_nT));
+  for (int k = 0; k < n; ++k) {
+    const double a = 0.1 * 3.14159265358979 / 180.0 * k * kDt;
+    const double b[3] = {b_nT * std::cos(a), b_nT * std::sin(a) * 0.8, b_nT * std::sin(a) * 0.6};
+    std::int32_t v[3];
+    for (int i = 0; i < 3; ++i) v[i] = static_cast<std::int32_t>(std::lround(b[i] + noise(rng)));
+    if (m.update(true, v) != SensorFault::None) return k;
+  }
+  return -1;
+}
+
+// The firmware's limit (kMagNoiseD2Limit_nT2) at the strongest LEO field (65 µT): no false
+// alarm in 10 h of healthy samples; the previous limit 6·(6 µT)², sized at 36 µT, latches in
+// the same sequence (pointing_nadir.toml false alarms at the 48 µT orbit maximum).
+TEST(Fdi, FlightMagNoiseLimitHasNoFalseAlarmAtTheStrongestField) {
+  SensorHealthConfig c;
+  c.noise_d2_limit = kMagNoiseD2Limit_nT2;
+  SensorMonitor flight(c);
+  EXPECT_EQ(samples_until_mag_fault(flight, 65000.0, 0.0, 360000, 3), -1);
+  c.noise_d2_limit = 6LL * 6000 * 6000;
+  SensorMonitor old(c);
+  EXPECT_GE(samples_until_mag_fault(old, 65000.0, 0.0, 360000, 3), 0);
+}
+
+// A unit with 10 µT extra noise at the weakest field latches Noisy within two 32-sample windows.
+TEST(Fdi, FlightMagNoiseLimitDetects10uTNoise) {
+  SensorHealthConfig c;
+  c.noise_d2_limit = kMagNoiseD2Limit_nT2;
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    SensorMonitor m(c);
+    const int k = samples_until_mag_fault(m, 20000.0, 10000.0, 1000, seed);
+    EXPECT_GE(k, 0);
+    EXPECT_LT(k, 64) << "seed " << seed;
+    EXPECT_EQ(m.fault(), SensorFault::Noisy);
+  }
+}
+
 TEST(Fdi, EachMagnetometerFailureDetectedAndIsolated) {
   const Inject kinds[] = {Inject::Stuck, Inject::Dead, Inject::Noisy, Inject::Bus};
   const SensorFault want[] = {SensorFault::Stuck, SensorFault::OutOfRange, SensorFault::Noisy, SensorFault::Bus};
