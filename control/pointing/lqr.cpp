@@ -6,10 +6,11 @@ namespace adcs::control::pointing {
 
 LqrConfig LqrConfig::designed() {
   LqrConfig c;
-  // docs/POINTING.md "Session 5": weights chosen in the truth-state harness.
+  // docs/POINTING.md "Session 7": weights chosen by Monte Carlo 50 of pointing_nadir.toml with
+  // the estimator in the loop (session 5's truth-state choice was q_omega 1e4, r_m 1e5).
   c.q_theta = 1.0F;
-  c.q_omega = 1.0e4F;
-  c.r_m = 1.0e5F;
+  c.q_omega = 3.0e5F;
+  c.r_m = 3.0e4F;
   c.handover_rad = 0.70F;  // 40°: estimator-in-the-loop pointing_nadir (docs/POINTING.md "Session 6")
   c.step_s = 10.0F;
   c.horizon_steps = 300;

@@ -194,11 +194,15 @@ TEST(PointingLqr, ClosedLoopOnTheTrueStateBeatsThePd) {
       }
       EXPECT_LE(r[j].total_mW, 65.0);
     }
-    if (seed == 1) {  // measured: PD 18 897 s, 9.19 / 7.35°; LQR 16 855 s, 0.67 / 0.17°
+    // Measured: PD 18 897 s, 9.19 / 7.35°; LQR (session-7 weights, 40° handover) 12 569 s,
+    // 5.37 / 1.47° (session 5, 20° handover and its weights: 16 855 s, 0.67 / 0.17°; the 40°
+    // handover with the session-5 weights: 18 279 s, 6.97 / 3.30°).
+    if (seed == 1) {
       ASSERT_GE(r[1].acquisition_s, 0.0);
       EXPECT_LT(r[1].acquisition_s, r[0].acquisition_s);
-      EXPECT_LE(r[1].two_sigma_sunlit_deg, 2.0);
-      EXPECT_LE(r[1].two_sigma_eclipse_deg, 1.0);
+      EXPECT_LE(r[1].two_sigma_sunlit_deg, 6.0);
+      EXPECT_LT(r[1].two_sigma_sunlit_deg, 0.7 * r[0].two_sigma_sunlit_deg);
+      EXPECT_LE(r[1].two_sigma_eclipse_deg, 2.0);
     }
   }
   for (int j = 0; j < 2 && full; ++j) {
@@ -207,11 +211,13 @@ TEST(PointingLqr, ClosedLoopOnTheTrueStateBeatsThePd) {
                 worst_s[j], worst_e[j]);
   }
   // From 5° off the orbit frame at orbit rate. Measured over 1 orbit: PD 4.84 / 1.28°, LQR
-  // 3.42 / 0.38°; over 3 orbits: PD 4.24 / 1.20°, LQR 1.19 / 0.35°.
+  // 3.85 / 0.14°; over 3 orbits: PD 4.24 / 1.20°, LQR 2.24 / 0.13° (session-7 weights; the
+  // session-5 weights gave 3.42 / 0.38° and 1.19 / 0.35°, but fewer Monte Carlo runs met the
+  // requirement with the estimator in the loop: docs/POINTING.md "Session 7").
   const testsim::Result p5 = testsim::run_nadir(cfg, 1, orbits5, 4.0, m_pm, 5.0);
   const testsim::Result l5 = testsim::run_nadir(cfg, 1, orbits5, 4.0, m_pm, 5.0, &lc);
   // Model error: the predicted field turned by 15° (the centred dipole vs IGRF differ by ≈ 10°
-  // in direction at 630 km). Measured over 1 orbit: 3.57 / 0.70°, max 4.81°.
+  // in direction at 630 km). Measured over 1 orbit: 3.93 / 0.55°, max 4.80°.
   const testsim::Result t5 = testsim::run_nadir(cfg, 1, orbits5, 4.0, m_pm, 5.0, &lc, 15.0);
   std::printf("5 deg start, prediction turned 15 deg: LQR sunlit 2sig %.2f eclipse %.2f max %.2f deg\n",
               t5.two_sigma_sunlit_deg, t5.two_sigma_eclipse_deg, t5.max_deg);
@@ -219,9 +225,9 @@ TEST(PointingLqr, ClosedLoopOnTheTrueStateBeatsThePd) {
   std::printf("5 deg start: PD sunlit 2sig %.2f eclipse %.2f max %.2f; LQR sunlit 2sig %.2f eclipse %.2f max %.2f deg\n",
               p5.two_sigma_sunlit_deg, p5.two_sigma_eclipse_deg, p5.max_deg, l5.two_sigma_sunlit_deg,
               l5.two_sigma_eclipse_deg, l5.max_deg);
-  EXPECT_LE(l5.two_sigma_sunlit_deg, full ? 1.5 : 3.8);
+  EXPECT_LE(l5.two_sigma_sunlit_deg, full ? 2.6 : 4.2);
   EXPECT_LE(l5.two_sigma_eclipse_deg, 0.6);
-  EXPECT_LT(l5.two_sigma_sunlit_deg, (full ? 0.5 : 0.8) * p5.two_sigma_sunlit_deg);
+  EXPECT_LT(l5.two_sigma_sunlit_deg, (full ? 0.6 : 0.85) * p5.two_sigma_sunlit_deg);
   EXPECT_LT(l5.two_sigma_eclipse_deg, 0.5 * p5.two_sigma_eclipse_deg);
   EXPECT_LE(l5.max_deg, 5.0);
 }
