@@ -71,9 +71,10 @@ TEST(SimPointing, NadirWithEstimatorInTheLoop) {
   report("H.nadir.acquisition_time", num(j["acquisition_time_s"]), "s", "(after the POINTING entry)", true);
   report("H.nadir.knowledge_error_p95", num(j["pointing_knowledge_error_deg"]["p95"]), "deg", "(estimate vs truth)", true);
   report("H.nadir.control_error_p95", num(j["pointing_control_error_deg"]["p95"]), "deg", "(estimate vs reference)", true);
-  // Asserted: what works. With the firmware's time-varying LQR below 40° (session 6) the loop
-  // acquires 3 577 s after entry and meets the requirement (2σ 5.89° sunlit / 6.67° eclipse,
-  // Euler ≤ 5.96°); the 5° sunlit goal is missed (docs/POINTING.md "Session 6"). The
+  // Asserted: what works. With the firmware's time-varying LQR below 40° (session 6, weights of
+  // session 7) the loop acquires 3 682 s after entry and meets the requirement (2σ 5.28° sunlit
+  // / 4.98° eclipse, Euler ≤ 4.65°); the 5° sunlit goal is missed (docs/POINTING.md
+  // "Session 7"; session 6: 3 577 s, 5.89 / 6.67°). The
   // acquisition is chaotic (Monte Carlo: 9 000–21 000 s), hence the loose time bound.
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
   EXPECT_LE(num(j["acquisition_time_s"]), 25000.0);
@@ -105,7 +106,7 @@ TEST(SimPointing, NadirHoldFromTheReference) {
   const double h2 = num(e["two_sigma"]);
   report("H.nadir_hold.two_sigma", h2, "deg", "<= 5 (goal sunlit)", h2 <= 5.0);
   if (!std::getenv("ADCS_POINT_SHORT")) {
-    EXPECT_LE(h2, 10.0);  // 7.88 measured with the LQR (PD: 13.77; session 3: 153)
+    EXPECT_LE(h2, 10.0);  // 7.56 measured with the LQR (session 6: 7.88; PD: 13.77; session 3: 153)
   }
   EXPECT_LE(num(j["pointing_knowledge_error_deg"]["p95"]), 12.0);  // the estimator keeps up (6000 s run: 6.2; the first 100 s ~11)
 }

@@ -104,7 +104,7 @@ TEST(Fdi, FlightMagNoiseLimitHasNoFalseAlarmAtTheStrongestField) {
   EXPECT_GE(samples_until_mag_fault(old, 65000.0, 0.0, 360000, 3), 0);
 }
 
-// A unit with 10 µT extra noise at the weakest field latches Noisy within two 32-sample windows.
+// A unit with 10 µT extra noise (in a 20 µT field) latches Noisy within two 32-sample windows.
 TEST(Fdi, FlightMagNoiseLimitDetects10uTNoise) {
   SensorHealthConfig c;
   c.noise_d2_limit = kMagNoiseD2Limit_nT2;
