@@ -143,15 +143,12 @@ struct GyroHealthConfig {
   std::int64_t noise_d2_limit = 0;    //!< [(mdeg/s)²]
 };
 
-/// Magnetometer noise limit of the flight firmware (ModeCore, both boards) for the seed's sensor:
-/// 3° angular noise 1σ (seed 001 §4.6.1), i.e. a per-axis σ = |B| sin 3° that grows with the
-/// field. Sized at the strongest LEO field, 65 µT (σ = 3.4 µT, second-difference σ = √6·σ =
-/// 8.3 µT): |d2| > 26.9 µT (= √6 · 11 µT) on any axis has p = 0.37 % per healthy sample, and
-/// more than 8 of 32 such samples p = 3e-15 per window. A unit with 10 µT noise exceeds it in
-/// 61 % of the samples (detected in the first window). The earlier 6·(6 µT)² was sized at
-/// 36 µT; at the AAUSAT-II orbit's 48 µT maximum a healthy unit failed one window in 5·10⁴,
-/// and 21 of 50 five-orbit pointing_nadir.toml Monte Carlo runs latched a false "noisy" alarm
-/// there (docs/MODES.md "Magnetometer noise limit").
+/// Magnetometer noise limit of the flight firmware (ModeCore, both boards) for the seed's sensor,
+/// 3° angular noise 1σ (seed 001 §4.6.1): the per-axis σ = |B| sin 3° grows with the field, so
+/// the limit is sized at the strongest LEO field, 65 µT (second-difference σ 8.3 µT): a healthy
+/// unit exceeds |d2| > √6 · 11 µT with p = 0.37 % per sample (3e-15 per window), a unit with
+/// 10 µT noise with 61 %. Derivation and the false alarms of the earlier 6·(6 µT)²:
+/// docs/MODES.md "Magnetometer noise limit".
 inline constexpr std::int64_t kMagNoiseD2Limit_nT2 = 6LL * 11000 * 11000;
 
 /// The ADCS2 defaults (ModeCore): 1 s dead, 2 s stuck within ±4 counts, 3.2 s noise window with

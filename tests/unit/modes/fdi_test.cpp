@@ -16,15 +16,17 @@ namespace {
 
 constexpr double kDt = 0.1;  // [s] 10 Hz magnetometer sampling
 
-/// Field seen by a body turning at rate_dps about a tilted axis: |B| = 40 µT, noise sigma
-/// 60 nT, quantised to the HMC6343's 100 nT count (host_sim/devices, seed 001 §3.2).
+/// Field seen by a body turning at rate_dps about a tilted axis: amplitude b_nT (default
+/// 40 µT), noise sigma n (default 60 nT), quantised to the HMC6343's 100 nT count
+/// (host_sim/devices, seed 001 §3.2).
 struct FieldGen {
   double rate_dps;
   std::mt19937_64 rng;
   std::normal_distribution<double> n{0.0, 60.0};
+  double b_nT = 40000.0;
   void sample(double t, std::int32_t out[3]) {
     const double a = rate_dps * 3.14159265358979 / 180.0 * t;
-    const double b[3] = {40000.0 * std::cos(a), 40000.0 * std::sin(a) * 0.8, 40000.0 * std::sin(a) * 0.6 + 5000.0};
+    const double b[3] = {b_nT * std::cos(a), b_nT * std::sin(a) * 0.8, b_nT * std::sin(a) * 0.6 + 5000.0};
     for (int i = 0; i < 3; ++i) out[i] = static_cast<std::int32_t>(std::lround((b[i] + n(rng)) / 100.0) * 100);
   }
 };
@@ -75,17 +77,15 @@ TEST(Fdi, HealthyHourNoFalseAlarm) {
   }
 }
 
-/// Samples [nT] of a |B| = b_nT field turning at 0.1 deg/s, with the seed's angular noise
+/// Feeds m with FieldGen samples (0.1 deg/s, amplitude b_nT) carrying the seed's angular noise
 /// (per-axis σ = |B| sin 3°, seed 001 §4.6.1, host_sim/devices/magnetometer_model.hpp) plus
 /// extra_nT white noise; returns the sample index at which the monitor latched (or -1).
 int samples_until_mag_fault(SensorMonitor& m, double b_nT, double extra_nT, int n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, std::hypot(b_nT * std::sin(3.0 * 3.14159265358979 / 180.0), extra_nT));
+  const double sigma = std::hypot(b_nT * std::sin(3.0 * 3.14159265358979 / 180.0), extra_nT);
+  FieldGen g{0.1, std::mt19937_64(seed), std::normal_distribution<double>(0.0, sigma), b_nT};
   for (int k = 0; k < n; ++k) {
-    const double a = 0.1 * 3.14159265358979 / 180.0 * k * kDt;
-    const double b[3] = {b_nT * std::cos(a), b_nT * std::sin(a) * 0.8, b_nT * std::sin(a) * 0.6};
     std::int32_t v[3];
-    for (int i = 0; i < 3; ++i) v[i] = static_cast<std::int32_t>(std::lround(b[i] + noise(rng)));
+    g.sample(k * kDt, v);
     if (m.update(true, v) != SensorFault::None) return k;
   }
   return -1;
