@@ -71,6 +71,7 @@ struct PointingOutput {
   Vec3f tau_des_B = Vec3f::Zero();       //!< [N m] desired torque before projection
   float error_rad = 0.0F;                //!< [rad] angle of q_BR
   std::uint8_t saturated_axes = 0;       //!< bit i: axis i at its limit after scaling
+  bool linear = false;                   //!< lqr_pointing_step: the LQR acted (not the PD)
 };
 
 /// Integral state of pointing_step (one per reference; reset() on entry or a reference change).

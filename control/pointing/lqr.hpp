@@ -30,13 +30,17 @@ template <class T> using Mat63 = math::Mat<T, 6, 3>;
 template <class T> using Mat36 = math::Mat<T, 3, 6>;
 template <class T> using Vec6 = math::Vec<T, 6>;
 
-/// Linearised nadir-pointing dynamics matrix A (6×6) about the orbit frame for a circular orbit
-/// of mean motion n [rad/s], inertia J [kg m²] (diagonal, in B ≈ O).
+/// Linearised pointing dynamics matrix A (6×6) about a reference W fixed in the orbit frame
+/// (dcm_WO; identity: nadir) for a circular orbit of mean motion n [rad/s], inertia J [kg m²]
+/// (diagonal, in B ≈ W): w0 and r̂ above in W components. Away from nadir W is not an
+/// equilibrium: the constant gravity-gradient and gyroscopic torques there (≲ 1e-9 N m on
+/// Table B.2) are left to the feedback.
 template <class T>
-Mat6<T> lqr_nadir_A(const math::Vec3<T>& J_diag, T n) {
+Mat6<T> lqr_nadir_A(const math::Vec3<T>& J_diag, T n,
+                    const math::Mat3<T>& dcm_WO = math::Mat3<T>::Identity()) {
   const math::Mat3<T> J = J_diag.asDiagonal();
-  const math::Vec3<T> w0(T(0), -n, T(0));
-  const math::Vec3<T> r_hat(T(0), T(0), T(-1));
+  const math::Vec3<T> w0 = dcm_WO * math::Vec3<T>(T(0), -n, T(0));
+  const math::Vec3<T> r_hat = dcm_WO * math::Vec3<T>(T(0), T(0), T(-1));
   const math::Mat3<T> W = math::skew(w0), Rh = math::skew(r_hat);
   const math::Mat3<T> JW = math::skew<T>(J * w0), JR = math::skew<T>(J * r_hat);
   const math::Mat3<T> k_w = -J * W - W * J + JW;
@@ -99,6 +103,12 @@ struct LqrConfig {
   //! [rad] above this error lqr_pointing_step hands over to pointing_step (the PD): the linear
   //! model leans on the gravity gradient, which also holds the inverted attitude.
   float handover_rad = 0.35F;
+  //! [rad] > 0: capture by waypoints (lqr_waypoint): a table is swept about the attitude this
+  //! much closer to nadir than the body when it is further out; 0: every table about nadir
+  float waypoint_step_rad = 0.0F;
+  //! [rad/s] > 0: above this relative rate |ω_BW| lqr_pointing_step also hands over to the PD
+  //! (outside the linear model: the LQR spun bodies entering at 0.3°/s up to ω_hys2)
+  float linear_rate_max_rad_s = 0.0F;
   /// Preset of docs/POINTING.md "Session 5" for the Table B.2 inertia on the 630 km orbit.
   static LqrConfig designed();
 };
@@ -109,22 +119,30 @@ struct LqrGainTable {
   int count = 0;
   TimeUs t0_us = 0;
   float step_s = 10.0F;
+  Quatf q_WO{};  //!< the table's reference W relative to the orbit frame (identity: nadir)
   bool valid = false;
 };
 
-/// Receding-horizon sweep. b_O_T(k) returns the predicted field [T] in the orbit frame at
-/// t0 + k step_s (called for k = horizon_steps − 1 … 0). Fills table (count = min(slots, steps)).
+/// Capture waypoint (docs/POINTING.md "Session 8"): for the body at q_BO (relative to the orbit
+/// frame O) more than step_rad from O, the attitude on the shortest rotation from O to B at
+/// angle |q_BO| − step_rad from O, fixed in O; identity (nadir) otherwise or for step_rad ≤ 0.
+[[nodiscard]] Quatf lqr_waypoint(const Quatf& q_BO, float step_rad);
+
+/// Receding-horizon sweep about the reference W = q_WO (fixed in the orbit frame; identity:
+/// nadir). b_O_T(k) returns the predicted field [T] in the orbit frame at t0 + k step_s (called
+/// for k = horizon_steps − 1 … 0). Fills table (count = min(slots, steps)).
 /// InvalidArgument for a bad configuration or a non-finite result (table then invalid).
 template <class FieldFn>
 [[nodiscard]] Status lqr_sweep(const LqrConfig& lc, const Vec3f& inertia_B, TimeUs t0_us, FieldFn&& b_O_T,
-                               LqrGainTable& table) {
+                               LqrGainTable& table, const Quatf& q_WO = Quatf{}) {
   table.valid = false;
   table.count = 0;
   if (!(lc.q_theta > 0.0F && lc.q_omega >= 0.0F && lc.r_m > 0.0F && lc.step_s > 0.0F && lc.n_rad_s > 0.0F) ||
       lc.horizon_steps < 1 || lc.horizon_steps > kLqrMaxHorizon || !((inertia_B.array() > 0.0F).all())) {
     return Status::InvalidArgument;
   }
-  const Mat6<float> A = lqr_nadir_A<float>(inertia_B, lc.n_rad_s);
+  const Mat3f dcm_WO = math::to_dcm(q_WO);
+  const Mat6<float> A = lqr_nadir_A<float>(inertia_B, lc.n_rad_s, dcm_WO);
   Mat6<float> phi, psi;
   lqr_discretise<float>(A, lc.step_s, phi, psi);
   Mat6<float> Q = Mat6<float>::Zero();
@@ -133,7 +151,7 @@ template <class FieldFn>
   Mat6<float> P = Q;
   const int slots = lc.horizon_steps < kLqrGainSlots ? lc.horizon_steps : kLqrGainSlots;
   for (int k = lc.horizon_steps - 1; k >= 0; --k) {
-    const Mat63<float> gam = psi * lqr_nadir_B<float>(inertia_B, b_O_T(k));
+    const Mat63<float> gam = psi * lqr_nadir_B<float>(inertia_B, Vec3f(dcm_WO * b_O_T(k)));
     const Mat36<float> K = lqr_riccati_step<float>(phi, gam, Q, R, P);
     if (k < slots) table.K[k] = K;
   }
@@ -141,6 +159,7 @@ template <class FieldFn>
   table.count = slots;
   table.t0_us = t0_us;
   table.step_s = lc.step_s;
+  table.q_WO = q_WO;
   table.valid = true;
   return Status::Ok;
 }
@@ -148,10 +167,12 @@ template <class FieldFn>
 /// Gain for time t: the grid point at or before t; nullptr outside the table.
 [[nodiscard]] const Mat36<float>* lqr_gain_at(const LqrGainTable& table, TimeUs t_us);
 
-/// Control step with the table's gain: m = −K x, x = (2 vec q_BR, ω_BR_B), made ⊥ the measured
-/// field, then the controller's magnet compensation, duty and per-axis scaling
-/// (pointing_step's last three lines). Error above lc.handover_rad: pointing_step(cfg, …, integ)
-/// instead. No gain for t or invalid input: zero, valid = false.
+/// Control step with the table's gain: m = −K x, x = (2 vec q_BW, ω_BW_B) about the table's
+/// reference W = q_WO ∘ ref (ref: nadir), made ⊥ the measured field, then the controller's
+/// magnet compensation, duty and per-axis scaling (set_coil_dipole). Error to W above
+/// lc.handover_rad or |ω_BW| above lc.linear_rate_max_rad_s: pointing_step(cfg, …, ref, integ)
+/// instead. No gain for t or invalid input:
+/// zero, valid = false. error_rad is the error to ref; linear tells which law acted.
 [[nodiscard]] PointingOutput lqr_pointing_step(const PointingConfig& cfg, const LqrConfig& lc,
                                                const LqrGainTable& table, const PointingInput& in,
                                                const StampedReference& ref, PointingIntegral* integ = nullptr);

@@ -39,7 +39,7 @@ void LqrSchedule::start(TimeUs t0_us) {
   pending_t0_us_ = t0_us;
 }
 
-void LqrSchedule::step(TimeUs now_us, const EstimationTask& est) {
+void LqrSchedule::step(TimeUs now_us, const EstimationTask& est, const math::Quatf& q_BO_est) {
   if (!configured_) return;
   if (preparing_ && pending_ready_ && now_us >= pending_t0_us_) {
     active_ = spare();
@@ -64,7 +64,10 @@ void LqrSchedule::step(TimeUs now_us, const EstimationTask& est) {
     }
   }
   if (filled_ < lc_.horizon_steps || pending_ready_) return;
-  if (ok(cp::lqr_sweep(lc_, inertia_B_, pending_t0_us_, [this](int k) { return b_O_T_[k]; }, tables_[spare()]))) {
+  const math::Quatf q_WO = cp::lqr_waypoint(q_BO_est, lc_.waypoint_step_rad);
+  if (ok(cp::lqr_sweep(lc_, inertia_B_, pending_t0_us_, [this](int k) { return b_O_T_[k]; }, tables_[spare()],
+                       q_WO))) {
+    tm_.waypoint_rad = math::angle_between(q_WO, math::Quatf{});
     pending_ready_ = true;
     ++tm_.tables;
   } else {

@@ -12,6 +12,9 @@
 // active table) the first table starts lead_s() after now; until then there is no gain and the
 // pointing task uses the PD.
 // A TLE or time-reference change reaches the gains with the next table (≤ 320 s).
+// Capture (LqrConfig::waypoint_step_rad > 0): each sweep is about the waypoint
+// lqr_waypoint(q_BO) of the body's attitude at the sweep, so a large error is closed by the LQR
+// in steps of one table each (docs/POINTING.md "Session 8: capture by waypoints").
 #pragma once
 #include <cstdint>
 
@@ -28,6 +31,7 @@ struct LqrScheduleTelemetry {
   std::uint32_t tables = 0;          //!< sweeps completed
   std::uint32_t failures = 0;        //!< preparations abandoned (model fault or sweep refused)
   bool active = false;               //!< a gain covers the last step's time
+  float waypoint_rad = 0.0F;         //!< [rad] angle from nadir of the last sweep's reference
 };
 
 class LqrSchedule {
@@ -38,8 +42,9 @@ class LqrSchedule {
   const control::pointing::LqrConfig& config() const { return lc_; }
 
   /// 1 Hz: swap in the pending table when its start time has come, then advance the
-  /// preparation of the next one (field samples or the sweep).
-  void step(TimeUs now_us, const EstimationTask& est);
+  /// preparation of the next one (field samples or the sweep, about lqr_waypoint(q_BO_est):
+  /// q_BO_est is the estimated attitude relative to the orbit frame now).
+  void step(TimeUs now_us, const EstimationTask& est, const math::Quatf& q_BO_est);
   /// The gain table covering now_us, or nullptr (no gain: the PD applies).
   const control::pointing::LqrGainTable* table(TimeUs now_us) const;
   const LqrScheduleTelemetry& telemetry() const { return tm_; }

@@ -166,13 +166,13 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   in.t_us = now_us;
   in.valid = true;
   const bool nadir = law == PointLaw::Nadir;
-  if (lqr_enabled_ && nadir) lqr_.step(now_us, est);
+  if (lqr_enabled_ && nadir) lqr_.step(now_us, est, math::attitude_error(in.q_BN, ctrl.value.q_RN));
   const cp::LqrGainTable* table = lqr_enabled_ && nadir ? lqr_.table(now_us) : nullptr;
   if (law == PointLaw::Track) {
     out_ = cp::pointing_step(cfg_track_, in, ctrl, nullptr);
   } else if (table != nullptr) {
     out_ = cp::lqr_pointing_step(cfg_, lqr_.config(), *table, in, ctrl, &integ_);
-    if (out_.error_rad <= lqr_.config().handover_rad) law = PointLaw::Lqr;
+    if (out_.linear) law = PointLaw::Lqr;
   } else {
     out_ = cp::pointing_step(cfg_, in, ctrl, &integ_);
     law = PointLaw::Pd;

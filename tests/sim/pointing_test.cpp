@@ -71,11 +71,11 @@ TEST(SimPointing, NadirWithEstimatorInTheLoop) {
   report("H.nadir.acquisition_time", num(j["acquisition_time_s"]), "s", "(after the POINTING entry)", true);
   report("H.nadir.knowledge_error_p95", num(j["pointing_knowledge_error_deg"]["p95"]), "deg", "(estimate vs truth)", true);
   report("H.nadir.control_error_p95", num(j["pointing_control_error_deg"]["p95"]), "deg", "(estimate vs reference)", true);
-  // Asserted: what works. With the firmware's time-varying LQR below 40° (session 6, weights of
-  // session 7) the loop acquires 3 682 s after entry and meets the requirement (2σ 5.28° sunlit
-  // / 4.98° eclipse, Euler ≤ 4.65°); the 5° sunlit goal is missed (docs/POINTING.md
-  // "Session 7"; session 6: 3 577 s, 5.89 / 6.67°). The
-  // acquisition is chaotic (Monte Carlo: 9 000–21 000 s), hence the loose time bound.
+  // Asserted: what works. With the firmware's time-varying LQR and its waypoint capture
+  // (session 8) the loop acquires 3 362 s after entry and meets the requirement (2σ 5.72° sunlit
+  // / 9.91° eclipse, Euler ≤ 8.87°); the goals are missed (docs/POINTING.md "Session 8";
+  // session 7: 3 682 s, 5.28 / 4.98°). The acquisition varies (Monte Carlo: 2 200–11 200 s),
+  // hence the loose time bound.
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
   EXPECT_LE(num(j["acquisition_time_s"]), 25000.0);
   EXPECT_LE(s2, 10.0);  // the requirement
@@ -106,7 +106,7 @@ TEST(SimPointing, NadirHoldFromTheReference) {
   const double h2 = num(e["two_sigma"]);
   report("H.nadir_hold.two_sigma", h2, "deg", "<= 5 (goal sunlit)", h2 <= 5.0);
   if (!std::getenv("ADCS_POINT_SHORT")) {
-    EXPECT_LE(h2, 10.0);  // 7.56 measured with the LQR (session 6: 7.88; PD: 13.77; session 3: 153)
+    EXPECT_LE(h2, 10.0);  // 7.41 measured (session 7: 7.56; session 6: 7.88; PD: 13.77; session 3: 153)
   }
   EXPECT_LE(num(j["pointing_knowledge_error_deg"]["p95"]), 12.0);  // the estimator keeps up (6000 s run: 6.2; the first 100 s ~11)
 }
@@ -154,6 +154,9 @@ TEST(SimPointing, MonteCarloNadir) {
     const bool req = a <= 10.0 && b <= 15.0 && euler_max(j, "sunlit") <= 10.0 && euler_max(j, "eclipse") <= 15.0;
     missed += req ? 0 : 1;
     entered += j["pointing_entry_s"].is_number() ? 1 : 0;
+    // Still in POINTING: before the LQR's relative-rate gate (session 8) 3 of 50 runs were spun
+    // up past omega_hys2 by the capture within 120 s of the entry and stayed in DETUMBLE.
+    EXPECT_EQ(j["final_mode"], "pointing") << "run " << i;
     std::printf("run %d: acq %s sunlit %.2f eclipse %.2f euler %s\n", i, j["acquisition_time_s"].dump().c_str(), a, b,
                 j["pointing_euler_two_sigma_deg"].dump().c_str());
     s2.push_back(a);

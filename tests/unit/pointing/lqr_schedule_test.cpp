@@ -79,7 +79,7 @@ TEST(LqrSchedule, TablesStartAfterTheLeadAndFollowWithoutGap) {
   const TimeUs t0 = t_first + TimeUs(s.lead_us());
   TimeUs first_gain = 0;
   for (TimeUs t = t_first; t <= t_first + 1000 * kS; t += kS) {
-    s.step(t, m.est);
+    s.step(t, m.est, adcs::math::Quatf{});
     const cp::LqrGainTable* tab = s.table(t);
     if (tab == nullptr) {
       ASSERT_EQ(first_gain, 0U) << "gap in the gains at t = " << t;  // no gap once started
@@ -101,7 +101,7 @@ TEST(LqrSchedule, GainsAreOneSweepAlongThePrediction) {
   const cp::LqrConfig lc = cp::LqrConfig::designed();
   ASSERT_EQ(s.configure(lc, kInertia), Status::Ok);
   const TimeUs t0 = kS + TimeUs(s.lead_us());
-  for (TimeUs t = kS; t <= t0; t += kS) s.step(t, m.est);
+  for (TimeUs t = kS; t <= t0; t += kS) s.step(t, m.est, adcs::math::Quatf{});
   const cp::LqrGainTable* tab = s.table(t0);
   ASSERT_NE(tab, nullptr);
   cp::LqrGainTable direct;
@@ -118,11 +118,37 @@ TEST(LqrSchedule, GainsAreOneSweepAlongThePrediction) {
   EXPECT_GT((tab->K[0] - tab->K[cp::kLqrGainSlots - 1]).norm(), 0.05F * tab->K[0].norm());
 }
 
+// Capture: a table is swept about lqr_waypoint of the attitude passed at the sweep step.
+TEST(LqrSchedule, TablesAreSweptAboutTheWaypointOfTheBody) {
+  Models m;
+  adcs::fw::LqrSchedule s;
+  const cp::LqrConfig lc = cp::LqrConfig::designed();
+  ASSERT_EQ(s.configure(lc, kInertia), Status::Ok);
+  const adcs::math::Quatf q_BO = adcs::math::from_axis_angle<float>(adcs::math::Vec3f(0.0F, 1.0F, 0.0F), 1.5708F);
+  const TimeUs t0 = kS + TimeUs(s.lead_us());
+  for (TimeUs t = kS; t <= t0; t += kS) s.step(t, m.est, q_BO);
+  const cp::LqrGainTable* tab = s.table(t0);
+  ASSERT_NE(tab, nullptr);
+  const adcs::math::Quatf q_WO = cp::lqr_waypoint(q_BO, lc.waypoint_step_rad);
+  EXPECT_NEAR(adcs::math::angle_between(tab->q_WO, adcs::math::Quatf{}), 1.5708F - lc.waypoint_step_rad, 1e-4F);
+  EXPECT_NEAR(s.telemetry().waypoint_rad, 1.5708F - lc.waypoint_step_rad, 1e-4F);
+  cp::LqrGainTable direct;
+  const auto field = [&](int k) {
+    adcs::math::Vec3f b;
+    EXPECT_EQ(m.est.predict_field_O_T(t0 + TimeUs(k) * 10 * kS, b), Status::Ok);
+    return b;
+  };
+  ASSERT_EQ(cp::lqr_sweep(lc, kInertia, t0, field, direct, q_WO), Status::Ok);
+  EXPECT_EQ((tab->K[0] - direct.K[0]).norm(), 0.0F);
+  ASSERT_EQ(cp::lqr_sweep(lc, kInertia, t0, field, direct), Status::Ok);  // about nadir: other gains
+  EXPECT_GT((tab->K[0] - direct.K[0]).norm(), 0.05F * direct.K[0].norm());
+}
+
 TEST(LqrSchedule, NoModelsNoTables) {
   adcs::fw::EstimationTask est;  // not configured
   adcs::fw::LqrSchedule s;
   ASSERT_EQ(s.configure(cp::LqrConfig::designed(), kInertia), Status::Ok);
-  for (TimeUs t = kS; t <= 200 * kS; t += kS) s.step(t, est);
+  for (TimeUs t = kS; t <= 200 * kS; t += kS) s.step(t, est, adcs::math::Quatf{});
   EXPECT_EQ(s.table(200 * kS), nullptr);
   EXPECT_EQ(s.telemetry().tables, 0U);
   EXPECT_EQ(s.telemetry().failures, 200U);  // each step tries again

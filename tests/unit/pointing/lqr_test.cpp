@@ -25,20 +25,24 @@ using Vec6d = Vec6<double>;
 
 using testsim::dcm_ON;
 
-// x = (vee of the skew part of dcm_BO ≈ δθ to O(|δθ|³), ω_BN − dcm_BO ω_ON_O).
-Vec6d state_of(const testsim::Body& b, double t) {
-  const Mat3d c_BO = math::to_dcm(b.q_BN) * dcm_ON(t).transpose();
-  const Mat3d s = 0.5 * (c_BO.transpose() - c_BO);
+// The reference W fixed in the orbit frame (q_WO; identity: nadir) at time t.
+Mat3d dcm_WN(const Quatd& q_WO, double t) { return math::to_dcm(q_WO) * dcm_ON(t); }
+Vec3d omega_WN_W(const Quatd& q_WO) { return math::rotate(q_WO, Vec3d(0, -testsim::mean_motion(), 0)); }
+
+// x = (vee of the skew part of dcm_BW ≈ δθ to O(|δθ|³), ω_BN − dcm_BW ω_WN_W).
+Vec6d state_of(const testsim::Body& b, double t, const Quatd& q_WO) {
+  const Mat3d c_BW = math::to_dcm(b.q_BN) * dcm_WN(q_WO, t).transpose();
+  const Mat3d s = 0.5 * (c_BW.transpose() - c_BW);
   Vec6d x;
-  x << s(2, 1), s(0, 2), s(1, 0), b.w_B - c_BO * Vec3d(0, -testsim::mean_motion(), 0);
+  x << s(2, 1), s(0, 2), s(1, 0), b.w_B - c_BW * omega_WN_W(q_WO);
   return x;
 }
 
-testsim::Body body_at(const Vec6d& x, double t) {
+testsim::Body body_at(const Vec6d& x, double t, const Quatd& q_WO) {
   testsim::Body b;
-  const Quatd q_BO = math::from_small_angle_error(Vec3d(x.head<3>()));
-  b.q_BN = math::compose(q_BO, math::from_dcm(dcm_ON(t)));
-  b.w_B = x.tail<3>() + math::to_dcm(q_BO) * Vec3d(0, -testsim::mean_motion(), 0);
+  const Quatd q_BW = math::from_small_angle_error(Vec3d(x.head<3>()));
+  b.q_BN = math::compose(q_BW, math::from_dcm(dcm_WN(q_WO, t)));
+  b.w_B = x.tail<3>() + math::to_dcm(q_BW) * omega_WN_W(q_WO);
   return b;
 }
 
@@ -51,16 +55,19 @@ void step_gg(testsim::Body& b, double t, double dt) {
 }
 
 // ẋ by central difference: propagate ±dt (RK4 with a negative step runs backwards).
-Vec6d xdot_fd(const Vec6d& x, double t, double dt) {
-  testsim::Body fwd = body_at(x, t), bwd = body_at(x, t);
+Vec6d xdot_fd(const Vec6d& x, double t, double dt, const Quatd& q_WO) {
+  testsim::Body fwd = body_at(x, t, q_WO), bwd = body_at(x, t, q_WO);
   step_gg(fwd, t, dt);
   step_gg(bwd, t, -dt);
-  return (state_of(fwd, t + dt) - state_of(bwd, t - dt)) / (2 * dt);
+  return (state_of(fwd, t + dt, q_WO) - state_of(bwd, t - dt, q_WO)) / (2 * dt);
 }
 
-TEST(PointingLqr, LinearModelMatchesFiniteDifferenceOfTheTruth) {
+// Jacobian of the truth about x = 0 (W need not be an equilibrium: the central difference in x
+// cancels the constant torque there); entries O(1) (kinematics), O(n) and O(n²) ≈ 1e-6 are
+// compared against 1e-3 relative of their row's scale.
+Mat6d expect_model_matches_truth(const Quatd& q_WO) {
   const testsim::Body ref;
-  const Mat6d A = lqr_nadir_A<double>(ref.J, testsim::mean_motion());
+  const Mat6d A = lqr_nadir_A<double>(ref.J, testsim::mean_motion(), math::to_dcm(q_WO));
   const double t = 1234.0, eps = 1e-4, dt = 0.5;
   Mat6d A_fd;
   for (int i = 0; i < 6; ++i) {
@@ -68,20 +75,83 @@ TEST(PointingLqr, LinearModelMatchesFiniteDifferenceOfTheTruth) {
     Vec6d xp = Vec6d::Zero(), xm = Vec6d::Zero();
     xp[i] = e;
     xm[i] = -e;
-    A_fd.col(i) = (xdot_fd(xp, t, dt) - xdot_fd(xm, t, dt)) / (2 * e);
+    A_fd.col(i) = (xdot_fd(xp, t, dt, q_WO) - xdot_fd(xm, t, dt, q_WO)) / (2 * e);
   }
-  // Entries are O(1) (kinematics), O(n) and O(n²) ≈ 1e-6: compare each against 1e-3 relative
-  // of its row's scale; the gyroscopic/gravity-gradient entries must all be present.
   for (int r = 0; r < 6; ++r) {
     const double scale = A_fd.row(r).cwiseAbs().maxCoeff();
     for (int c = 0; c < 6; ++c) {
       EXPECT_NEAR(A(r, c), A_fd(r, c), 1e-3 * scale + 1e-12) << "A(" << r << "," << c << ")";
     }
   }
+  return A_fd;
+}
+
+TEST(PointingLqr, LinearModelMatchesFiniteDifferenceOfTheTruth) {
+  const Mat6d A_fd = expect_model_matches_truth(Quatd{});
   const double n2 = testsim::mean_motion() * testsim::mean_motion();
   // Pitch stiffness 3n²(J_x − J_z)/J_y (restoring: negative) and roll 4n²(J_y − J_z)/J_x.
   EXPECT_NEAR(A_fd(4, 1), -3 * n2 * (0.0022 - 0.0017) / 0.0022, 1e-3 * n2);
   EXPECT_NEAR(A_fd(3, 0), -4 * n2 * (0.0022 - 0.0017) / 0.0022, 1e-3 * n2);
+}
+
+// A capture waypoint (lqr_waypoint): W = O turned 120° about a skew axis, no equilibrium.
+TEST(PointingLqr, LinearModelAboutAWaypointMatchesTheTruth) {
+  const Quatd q_WO = math::from_axis_angle<double>(Vec3d(1, 2, -1).normalized(), 2.0944);
+  const Mat6d A_fd = expect_model_matches_truth(q_WO);
+  // The gravity-gradient/gyroscopic block differs from nadir's: the test sees the rotation.
+  const Mat6d A_nadir = lqr_nadir_A<double>(testsim::Body{}.J, testsim::mean_motion());
+  const double n2 = testsim::mean_motion() * testsim::mean_motion();
+  EXPECT_GT((A_fd.block<3, 3>(3, 0) - A_nadir.block<3, 3>(3, 0)).cwiseAbs().maxCoeff(), 0.1 * n2);
+}
+
+TEST(PointingLqr, WaypointIsOneStepCloserOnTheShortestRotation) {
+  const float step = 0.349F;  // 20° (LqrConfig::designed)
+  const Quatf q_BO = math::from_axis_angle<float>(Vec3f(0.0F, 0.6F, 0.8F), 2.5F);
+  const Quatf q_WO = lqr_waypoint(q_BO, step);
+  EXPECT_NEAR(math::angle_between(q_WO, Quatf{}), 2.5F - step, 1e-4F);  // from O
+  EXPECT_NEAR(math::angle_between(q_BO, q_WO), step, 1e-4F);            // from B: on the geodesic
+  // Inverted (180°, the gravity-gradient equilibrium the PD could not leave): still a step.
+  const Quatf q_inv = math::from_axis_angle<float>(Vec3f(1.0F, 0.0F, 0.0F), 3.14159F);
+  EXPECT_NEAR(math::angle_between(lqr_waypoint(q_inv, step), Quatf{}), 3.14159F - step, 1e-3F);
+  // Within one step of O, or the capture off: nadir itself.
+  const Quatf near = math::from_axis_angle<float>(Vec3f(0.0F, 0.0F, 1.0F), 0.3F);
+  EXPECT_EQ(math::angle_between(lqr_waypoint(near, step), Quatf{}), 0.0F);
+  EXPECT_EQ(math::angle_between(lqr_waypoint(q_BO, 0.0F), Quatf{}), 0.0F);
+}
+
+// lqr_pointing_step about a waypoint table: the body on W at W's rate needs no torque, the
+// error reported is the one to nadir; a relative rate above linear_rate_max hands over to the PD.
+TEST(PointingLqr, StepFollowsTheTableWaypointAndGatesTheRate) {
+  const PointingConfig cfg = PointingConfig::designed();
+  const LqrConfig lc = LqrConfig::designed();
+  const Quatf q_WO = math::from_axis_angle<float>(Vec3f(1.0F, 0.0F, 0.0F), 1.2F);
+  LqrGainTable table;
+  const auto field = [](int) { return Vec3f(20e-6F, 5e-6F, 30e-6F); };
+  ASSERT_EQ(lqr_sweep(lc, cfg.inertia_B, 0, field, table, q_WO), Status::Ok);
+  StampedReference nadir;
+  nadir.valid = true;
+  nadir.value.q_RN = math::from_axis_angle<float>(Vec3f(0.0F, 0.0F, 1.0F), 0.4F);
+  nadir.value.omega_RN_R = Vec3f(0.0F, -1.0854e-3F, 0.0F);
+  PointingInput in;
+  in.q_BN = math::compose(q_WO, nadir.value.q_RN);
+  in.omega_BN_B = math::rotate(q_WO, nadir.value.omega_RN_R);
+  in.b_B_uT = Vec3f(20.0F, 5.0F, 30.0F);
+  in.t_us = 1'000'000;
+  in.valid = true;
+  const PointingOutput on = lqr_pointing_step(cfg, lc, table, in, nadir);
+  EXPECT_TRUE(on.linear);
+  EXPECT_NEAR(on.error_rad, 1.2F, 1e-4F);
+  EXPECT_LT(on.tau_des_B.norm(), 1e-12F);
+  // A body on nadir is 1.2 rad (69°) from this table's W: beyond the handover, the PD.
+  PointingInput at_nadir = in;
+  at_nadir.q_BN = nadir.value.q_RN;
+  at_nadir.omega_BN_B = nadir.value.omega_RN_R;
+  EXPECT_FALSE(lqr_pointing_step(cfg, lc, table, at_nadir, nadir).linear);
+  // On W but turning 0.3°/s relative (limit 0.25°/s): the PD.
+  in.omega_BN_B += Vec3f(0.0F, 0.0F, 0.3F * 0.0174533F);
+  EXPECT_FALSE(lqr_pointing_step(cfg, lc, table, in, nadir).linear);
+  in.omega_BN_B -= Vec3f(0.0F, 0.0F, 0.1F * 0.0174533F);  // 0.2°/s: the LQR
+  EXPECT_TRUE(lqr_pointing_step(cfg, lc, table, in, nadir).linear);
 }
 
 TEST(PointingLqr, DiscretisationMatchesRk4OfTheLinearModel) {
