@@ -15,6 +15,8 @@
 // Backward Riccati sweep from the end of the horizon (P_N = Q):
 //   K_k = (R + Γ_kᵀ P Γ_k)⁻¹ Γ_kᵀ P Φ,  P ← Q + Φᵀ P (Φ − Γ_k K_k),
 // control m_k = −K_k x. Only the first kLqrGainSlots gains of the sweep are stored.
+// Capture (session 8): the same model about a waypoint W fixed in O (w0, r̂ and b in W
+// components), lqr_waypoint below.
 #pragma once
 #include <cstdint>
 
@@ -171,8 +173,8 @@ template <class FieldFn>
 /// reference W = q_WO ∘ ref (ref: nadir), made ⊥ the measured field, then the controller's
 /// magnet compensation, duty and per-axis scaling (set_coil_dipole). Error to W above
 /// lc.handover_rad or |ω_BW| above lc.linear_rate_max_rad_s: pointing_step(cfg, …, ref, integ)
-/// instead. No gain for t or invalid input:
-/// zero, valid = false. error_rad is the error to ref; linear tells which law acted.
+/// instead. No gain for t or invalid input: zero, valid = false. error_rad is the error to ref;
+/// linear tells which law acted.
 [[nodiscard]] PointingOutput lqr_pointing_step(const PointingConfig& cfg, const LqrConfig& lc,
                                                const LqrGainTable& table, const PointingInput& in,
                                                const StampedReference& ref, PointingIntegral* integ = nullptr);
