@@ -67,7 +67,6 @@ void LqrSchedule::step(TimeUs now_us, const EstimationTask& est, const math::Qua
   const math::Quatf q_WO = cp::lqr_waypoint(q_BO_est, lc_.waypoint_step_rad);
   if (ok(cp::lqr_sweep(lc_, inertia_B_, pending_t0_us_, [this](int k) { return b_O_T_[k]; }, tables_[spare()],
                        q_WO))) {
-    tm_.waypoint_rad = math::angle_between(q_WO, math::Quatf{});
     pending_ready_ = true;
     ++tm_.tables;
   } else {

@@ -14,7 +14,8 @@
 // A TLE or time-reference change reaches the gains with the next table (≤ 320 s).
 // Capture (LqrConfig::waypoint_step_rad > 0): each sweep is about the waypoint
 // lqr_waypoint(q_BO) of the body's attitude at the sweep, so a large error is closed by the LQR
-// in steps of one table each (docs/POINTING.md "Session 8: capture by waypoints").
+// in steps of one table each (docs/POINTING.md "Session 8: capture by waypoints"); the
+// waypoint in use is table(now)->q_WO.
 #pragma once
 #include <cstdint>
 
@@ -31,7 +32,6 @@ struct LqrScheduleTelemetry {
   std::uint32_t tables = 0;          //!< sweeps completed
   std::uint32_t failures = 0;        //!< preparations abandoned (model fault or sweep refused)
   bool active = false;               //!< a gain covers the last step's time
-  float waypoint_rad = 0.0F;         //!< [rad] angle from nadir of the last sweep's reference
 };
 
 class LqrSchedule {

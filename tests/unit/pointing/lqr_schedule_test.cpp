@@ -35,6 +35,15 @@ struct Models {
   }
 };
 
+/// The onboard prediction at t0 + k · 10 s, as lqr_sweep's field function.
+auto predicted_field(const Models& m, TimeUs t0) {
+  return [&m, t0](int k) {
+    adcs::math::Vec3f b;
+    EXPECT_EQ(m.est.predict_field_O_T(t0 + TimeUs(k) * 10 * kS, b), Status::Ok);
+    return b;
+  };
+}
+
 TEST(LqrSchedule, PredictedFieldIsTheOnboardModelInTheOrbitFrame) {
   Models m;
   adcs::math::Vec3f b_O;
@@ -105,11 +114,7 @@ TEST(LqrSchedule, GainsAreOneSweepAlongThePrediction) {
   const cp::LqrGainTable* tab = s.table(t0);
   ASSERT_NE(tab, nullptr);
   cp::LqrGainTable direct;
-  const auto field = [&](int k) {
-    adcs::math::Vec3f b;
-    EXPECT_EQ(m.est.predict_field_O_T(t0 + TimeUs(k) * 10 * kS, b), Status::Ok);
-    return b;
-  };
+  const auto field = predicted_field(m, t0);
   ASSERT_EQ(cp::lqr_sweep(lc, kInertia, t0, field, direct), Status::Ok);
   for (int k = 0; k < cp::kLqrGainSlots; ++k) {
     EXPECT_EQ((tab->K[k] - direct.K[k]).norm(), 0.0F) << "slot " << k;  // same arithmetic, same bits
@@ -131,13 +136,8 @@ TEST(LqrSchedule, TablesAreSweptAboutTheWaypointOfTheBody) {
   ASSERT_NE(tab, nullptr);
   const adcs::math::Quatf q_WO = cp::lqr_waypoint(q_BO, lc.waypoint_step_rad);
   EXPECT_NEAR(adcs::math::angle_between(tab->q_WO, adcs::math::Quatf{}), 1.5708F - lc.waypoint_step_rad, 1e-4F);
-  EXPECT_NEAR(s.telemetry().waypoint_rad, 1.5708F - lc.waypoint_step_rad, 1e-4F);
   cp::LqrGainTable direct;
-  const auto field = [&](int k) {
-    adcs::math::Vec3f b;
-    EXPECT_EQ(m.est.predict_field_O_T(t0 + TimeUs(k) * 10 * kS, b), Status::Ok);
-    return b;
-  };
+  const auto field = predicted_field(m, t0);
   ASSERT_EQ(cp::lqr_sweep(lc, kInertia, t0, field, direct, q_WO), Status::Ok);
   EXPECT_EQ((tab->K[0] - direct.K[0]).norm(), 0.0F);
   ASSERT_EQ(cp::lqr_sweep(lc, kInertia, t0, field, direct), Status::Ok);  // about nadir: other gains
