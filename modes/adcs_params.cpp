@@ -82,7 +82,7 @@ const RecordSpec* adcs_record_specs() { return kSpecs; }
 Status validate(const ConfigParams& p) {
   const bool ok = (p.default_adcs == 1 || p.default_adcs == 2) && p.diagnostics <= 1 &&
                   (p.magnetorquer_set == 1 || p.magnetorquer_set == 2) && p.point_ref >= 1 &&
-                  p.point_ref <= 6 && p.drivers_enabled <= 0x01FF && p.start_delay_s >= 1800 &&
+                  p.point_ref <= 7 && p.drivers_enabled <= 0x01FF && p.start_delay_s >= 1800 &&
                   p.start_delay_s <= 2700 && p.omega_hys1_mdps > 0 &&
                   p.omega_hys1_mdps < p.omega_hys2_mdps && p.omega_hys1_mdps < p.omega_hys3_mdps &&
                   p.omega_hys3_mdps <= 720000;  // §6.5.2: 720 deg/s

@@ -34,7 +34,7 @@ struct ConfigParams {
   std::int16_t ref_q15[2][4] = {{32767, 0, 0, 0}, {32767, 0, 0, 0}};  //!< refs 5, 6: q_RN Q15 (unused)
   std::uint16_t drivers_enabled = 0x0007;  //!< bit k: driver k+1 (Table H.2: 1-3 on, 4-9 off)
   std::uint8_t magnetorquer_set = 1;     //!< {1 air core, 2 iron core}
-  std::uint8_t point_ref = 3;            //!< ADCS2_POINT_REF {1..6}
+  std::uint8_t point_ref = 3;            //!< ADCS2_POINT_REF {1..6}, 7 = slew test (ours)
   std::uint16_t start_delay_s = 2100;    //!< [s] §6.8, [1800, 2700]
 };
 inline constexpr std::size_t kConfigSize = 56;

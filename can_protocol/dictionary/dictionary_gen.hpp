@@ -10,7 +10,7 @@
 namespace adcs::dict {
 
 /// CRC-32 (zlib) of the canonical JSON of dictionary/adcs.json; CMP ident reports it.
-inline constexpr std::uint32_t kDictionaryHash = 0x503D3578u;
+inline constexpr std::uint32_t kDictionaryHash = 0x6EFCAF21u;
 
 inline constexpr std::uint8_t kTelecommandPort = 10;
 inline constexpr std::uint8_t kParameterPort = 11;
@@ -128,7 +128,7 @@ inline constexpr ArgSpec kArgs[] = {
     {"set", {ValueType::U8, 1LL, 2LL, 0.0F, 0.0F}, "-"},
     {"driver", {ValueType::U8, 1LL, 9LL, 0.0F, 0.0F}, "-"},
     {"driver", {ValueType::U8, 1LL, 9LL, 0.0F, 0.0F}, "-"},
-    {"ref", {ValueType::U8, 1LL, 6LL, 0.0F, 0.0F}, "-"},
+    {"ref", {ValueType::U8, 1LL, 7LL, 0.0F, 0.0F}, "-"},
     {"step", {ValueType::U8, 0LL, 7LL, 0.0F, 0.0F}, "-"},
     {"m_x", {ValueType::I8, -127LL, 127LL, 0.0F, 0.0F}, "-"},
     {"m_y", {ValueType::I8, -127LL, 127LL, 0.0F, 0.0F}, "-"},
@@ -216,7 +216,7 @@ inline constexpr ParamSpec kParams[] = {
     {"omega_hys2", 6, {ValueType::I32, 100LL, 20000LL, 0.0F, 0.0F}, 0x03, true, 1000LL, 0.0F, "mdeg/s"},
     {"omega_hys3", 7, {ValueType::I32, 100LL, 720000LL, 0.0F, 0.0F}, 0x03, true, 2000LL, 0.0F, "mdeg/s"},
     {"detumble_gain", 8, {ValueType::I32, 0LL, 16777216LL, 0.0F, 0.0F}, 0x03, true, 0LL, 0.0F, "Q8.24 A m2/(uT/s)"},
-    {"point_ref", 9, {ValueType::U8, 1LL, 6LL, 0.0F, 0.0F}, 0x02, true, 3LL, 0.0F, "-"},
+    {"point_ref", 9, {ValueType::U8, 1LL, 7LL, 0.0F, 0.0F}, 0x02, true, 3LL, 0.0F, "-"},
     {"start_delay_s", 10, {ValueType::U16, 1800LL, 2700LL, 0.0F, 0.0F}, 0x03, true, 2100LL, 0.0F, "s"},
     {"test_gain", 60, {ValueType::F32, 0, 0, 0.0F, 10.0F}, 0x03, true, 0LL, 0.5F, "-"},
     {"firmware_version", 61, {ValueType::U32, 0LL, 4294967295LL, 0.0F, 0.0F}, 0x03, false, 0LL, 0.0F, "-"},

@@ -7,5 +7,6 @@ adcs_flight_library(adcs_pointing
   sun_pointing.cpp
   controller.cpp
   lqr.cpp
-  rate_guard.cpp)
+  rate_guard.cpp
+  slew.cpp)
 target_link_libraries(adcs_pointing PUBLIC adcs_est_frames adcs_common)

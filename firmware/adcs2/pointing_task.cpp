@@ -5,6 +5,7 @@
 #include "control/pointing/boresight.hpp"
 #include "control/pointing/inertial_hold.hpp"
 #include "control/pointing/nadir.hpp"
+#include "control/pointing/slew.hpp"
 
 namespace adcs::fw {
 namespace cp = control::pointing;
@@ -17,6 +18,10 @@ constexpr float kQ15 = 1.0F / 32767.0F;
 //! [rad] ground-station refs below the mask: follow the line of sight from this elevation on
 //! (−30°: ≈ 4 min before a 10° AOS of a high pass at 630 km), nadir below it
 constexpr float kPrePassRad = -0.523598776F;
+//! slew reference (ref 7): 0.75°/s [rad/s], above the 0.72°/s of §6.6.2 and below ω_hys2 =
+//! 1°/s, reached in 120 s [rad/s²] (≈ 40 % of the torque about one axis in a 30 µT field)
+constexpr float kSlewRateRad = 0.0130899694F;
+constexpr float kSlewAccelRad = kSlewRateRad / 120.0F;
 
 /// User slot q_RN from Q15 (Table H.2 ref 5/6); a zero slot stays non-unit (invalid reference).
 math::Quatf slot_quaternion(const std::int16_t (&q)[4]) {
@@ -80,6 +85,7 @@ cp::StampedReference PointingTask::select(std::uint8_t id, const modes::ConfigPa
     case 4: return sun_.evaluate(nav);
     case 5:
     case 6: return cp::inertial_hold_reference(slot_quaternion(p.ref_q15[id - 5]), nav.t_us);
+    case 7: return cp::slew_reference(slew_, nav.t_us);
     default: return cp::StampedReference{};
   }
 }
@@ -97,6 +103,7 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   tm_.saturated_axes = 0;
   tm_.law = PointLaw::None;
   tm_.pass = PassPhase::None;
+  if (!active || params.point_ref != 7) slew_.valid = false;  // ref 7 starts again at each entry
   if (!active) {
     tm_.state = PointState::Inactive;
     integ_.reset();
@@ -122,11 +129,12 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   nav.valid = true;
   if (params.point_ref != integ_ref_) integ_.reset();  // the integral belongs to one reference
   integ_ref_ = params.point_ref;
+  if (params.point_ref == 7 && !slew_.valid) slew_ = cp::slew_start(e.value.q_BN, nav, kSlewRateRad, kSlewAccelRad);
   ref_ = select(params.point_ref, params, nav);
   // What the controller follows: the reference itself, except for a ground station below the
   // mask: its line of sight from kPrePassRad on (turning before AOS), nadir otherwise.
   cp::StampedReference ctrl = ref_;
-  PointLaw law = params.point_ref == 3 ? PointLaw::Nadir : PointLaw::Pd;
+  PointLaw law = params.point_ref == 3 ? PointLaw::Nadir : params.point_ref == 7 ? PointLaw::Track : PointLaw::Pd;
   if (params.point_ref == 1 || params.point_ref == 2) {
     law = PointLaw::Track;
     tm_.pass = ref_.valid ? PassPhase::Pass : PassPhase::PrePass;

@@ -2,14 +2,15 @@
 //   1 Hz (estimation slot, after EstimationTask::step): reference selected by the config
 //        parameter point_ref (Table H.2 ADCS2_POINT_REF: 1 Nuuk, 2 Aalborg = ground-station
 //        tracking at ref_lat/ref_lon with a 10° mask, 3 Earth centre = nadir / orbit frame,
-//        4 Sun, 5/6 the user slots ref_q15 as inertial holds), re-read every step so a
+//        4 Sun, 5/6 the user slots ref_q15 as inertial holds, 7 a slew from the attitude at
+//        entry about the orbit normal at 0.75°/s, control/pointing/slew.hpp), re-read every step so a
 //        POINT_REF / parameter telecommand takes effect within a second; the projected-PD law
 //        (control/pointing/controller.hpp) on the estimate q_BN, omega_BN_B, the measured field
 //        (minus the estimated magnetometer bias) and the onboard orbit → coil dipole. With
 //        the LQR law (configure_lqr, the default) the nadir reference (3) uses the
 //        time-varying LQR (control/pointing/lqr.hpp) whenever LqrSchedule has a gain for now
 //        and the error is below its handover angle, the PD otherwise. Ground-station refs
-//        (1, 2) use the pass PD (PointingConfig::tracking()): above the mask on the site's
+//        (1, 2) and the slew (7) use the pass PD (PointingConfig::tracking()): above the mask on the site's
 //        reference; below it, from the pre-pass elevation (−30°) on the same line of sight, so
 //        the body has turned before AOS; further below, nadir (as reference 3). reference()
 //        stays the masked one (undefined below the mask), which the pass metrics score.
@@ -27,6 +28,7 @@
 #include "control/pointing/ground_station.hpp"
 #include "control/pointing/lqr.hpp"
 #include "control/pointing/reference.hpp"
+#include "control/pointing/slew.hpp"
 #include "control/pointing/sun_pointing.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
 #include "firmware/adcs2/lqr_schedule.hpp"
@@ -50,7 +52,7 @@ enum class PointLaw : std::uint8_t {
   None = 0,  //!< no command
   Pd,        //!< the projected PD (PointingConfig of configure())
   Lqr,       //!< the time-varying nadir LQR (below its handover)
-  Track,     //!< the pass PD (configure_tracking()): ground-station line of sight
+  Track,     //!< the pass PD (configure_tracking()): ground-station line of sight, slew
   Nadir,     //!< internal: nadir, LQR or PD decided by the gain schedule
 };
 
@@ -114,6 +116,7 @@ class PointingTask {
   std::int32_t site_lat_e7_[2] = {0, 0}, site_lon_e7_[2] = {0, 0};
   bool site_ok_[2] = {false, false};
   control::pointing::SunPointingReference sun_{};
+  control::pointing::SlewStart slew_{};  //!< ref 7: latched at the first step in POINTING
   control::pointing::StampedReference ref_{};
   control::pointing::PointingOutput out_{};
   PointingTelemetry tm_{};

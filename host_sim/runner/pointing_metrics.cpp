@@ -129,7 +129,7 @@ void PointingMetrics::write(nlohmann::ordered_json& j) const {
   }
   j["pointing_error_deg"] = pe;
   nlohmann::ordered_json by = nlohmann::ordered_json::object();
-  for (int id = 1; id <= 6; ++id) {
+  for (int id = 1; id <= 7; ++id) {
     std::vector<double> v;
     for (const Sample& s : samples_)
       if (s.ref_id == id) v.push_back(s.err_deg);

@@ -16,7 +16,7 @@
 //                                 valid reference (not gated by acquisition)
 //   pointing_control_error_deg    {p95, max}: estimate vs reference (the controller's own view)
 //   avg_power_mW_pointing         coils + drivers averaged over the time in POINTING
-//   pointing_error_by_ref_deg     {"1".."6": {p95, two_sigma, max, mean, n}}: every sample with a
+//   pointing_error_by_ref_deg     {"1".."7": {p95, two_sigma, max, mean, n}}: every sample with a
 //                                 valid reference of that point_ref, no acquisition gate (the
 //                                 ground-station pass: while above the mask)
 //   slew_time_to_0p72_deg_s       from the first valid reference in POINTING to the first time

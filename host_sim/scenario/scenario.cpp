@@ -210,7 +210,7 @@ void read_commands(TomlReader& r, const toml::table& root, Scenario& s) {
       if (c.args != "pointing" && c.args != "detumble" && c.args != "standby" && c.args != "idle")
         r.fail(p + "args", "expected pointing, detumble, standby or idle");
     } else if (c.name == "point_ref") {
-      if (!(c.value >= 1.0 && c.value <= 6.0)) r.fail(p + "value", "expected 1..6");
+      if (!(c.value >= 1.0 && c.value <= 7.0)) r.fail(p + "value", "expected 1..7");
     } else {
       r.fail(p + "name", "expected \"mode\" or \"point_ref\"");
     }

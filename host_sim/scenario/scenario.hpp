@@ -51,7 +51,7 @@ struct Fault {
 /// One [[commands]] entry: a telecommand the runner applies to the board(s) at t_s through
 /// the same ModeCore entry points the telecommand dispatcher uses (docs/SCENARIOS.md):
 ///   name "mode"       args = "pointing" | "detumble" | "standby" | "idle"  (ModeCore::request)
-///   name "point_ref"  value = 1..6 (ADCS2_POINT_REF, ModeCore::apply_config)
+///   name "point_ref"  value = 1..7 (ADCS2_POINT_REF, ModeCore::apply_config)
 struct Command {
   double t_s = 0.0;     //!< [s] board time of the command
   std::string name;

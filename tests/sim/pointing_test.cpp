@@ -125,12 +125,20 @@ TEST(SimPointing, GroundStationPassAalborg) {
   EXPECT_LE(g2, 20.0);
 }
 
-TEST(SimPointing, SlewFromRestTowardsAalborgPass) {
+TEST(SimPointing, SlewFromRestAboutThePassAxis) {
+  // slew.toml: from rest, POINTING with the slew reference (ref 7: from the estimated attitude
+  // at entry, ramped to 0.75 deg/s in 120 s about the orbit normal), the estimator in the loop.
   const Json j = run(adcs::sim::load_scenario(kScen + "slew.toml"));
   print("slew", j);
   const double ts = num(j["slew_time_to_0p72_deg_s"]);
   report("H.slew.time_to_0p72_deg_s", ts, "s", "<= 385", ts <= 385.0);
+  EXPECT_LE(ts, 385.0);  // §6.6.2 (session 9: 113.7 s; 108.7-154.0 s over 12 seeds and starts)
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
+  EXPECT_EQ(j["final_mode"], "pointing");  // the rate stays below omega_hys2 = 1 deg/s
+  // Following the turning reference: every sample after entry (no acquisition gate).
+  const double follow = num(j["pointing_error_by_ref_deg"]["7"]["two_sigma"]);
+  std::printf("slew: error to the turning reference 2 sigma %.2f deg\n", follow);
+  EXPECT_LE(follow, 35.0);  // session 9: 26.3 deg (below 9 on the ramp, 26 about 500 s after entry)
 }
 
 TEST(SimPointing, MonteCarloNadir) {

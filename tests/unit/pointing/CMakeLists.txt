@@ -9,6 +9,7 @@ adcs_unit_test(pointing_test
     closed_loop_test.cpp
     lqr_test.cpp
     slew_test.cpp
+    slew_reference_test.cpp
   LIBS adcs_pointing)
 # PointingTask gating (firmware/adcs2/pointing_task.hpp) with the real EstimationTask.
 adcs_unit_test(pointing_task_test SOURCES pointing_task_test.cpp lqr_schedule_test.cpp LIBS adcs_fw_adcs2)

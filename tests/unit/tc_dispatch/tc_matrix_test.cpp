@@ -194,8 +194,8 @@ TEST(TableH1, InvalidArgumentsAreRefusedWithTheRange) {
       {{dict::cmd::kUseMagnetorquerSet, 0}, dict::Reason::OutOfRange, "set outside [1, 2]"},
       {{dict::cmd::kEnDriver, 10}, dict::Reason::OutOfRange, "driver outside [1, 9]"},  // "Valid values are 1 to 9"
       {{dict::cmd::kDisDriver, 0}, dict::Reason::OutOfRange, "driver outside [1, 9]"},
-      {{dict::cmd::kPointRef, 7}, dict::Reason::OutOfRange, "ref outside [1, 6]"},  // Table H.2: six references
-      {{dict::cmd::kPointRef, 0}, dict::Reason::OutOfRange, "ref outside [1, 6]"},
+      {{dict::cmd::kPointRef, 8}, dict::Reason::OutOfRange, "ref outside [1, 7]"},  // Table H.2: six, and the slew (7)
+      {{dict::cmd::kPointRef, 0}, dict::Reason::OutOfRange, "ref outside [1, 7]"},
       {{dict::cmd::kTestSeq, 8, 0, 0, 0, 1}, dict::Reason::OutOfRange, "step outside [0, 7]"},
       {{dict::cmd::kTestSeq, 0, 0x80, 0, 0, 1}, dict::Reason::OutOfRange, "m_x outside [-127, 127]"},
       {b32(dict::cmd::kSetOmegaHys1, 49), dict::Reason::OutOfRange, "omega outside [50, 5000] mdeg/s"},
