@@ -120,9 +120,11 @@ TEST(SimPointing, GroundStationPassAalborg) {
   std::printf("aalborg pass: %s\n", g.dump().c_str());
   report("H.groundstation.two_sigma_above_mask", g2, "deg", "<= 10", g2 <= 10.0);
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
-  // Session 6 (pass law, pre-pass, boresight reference): 16.54° measured (before: 166°); the
-  // limit is the field geometry after the culmination (docs/POINTING.md "Session 6: passes").
-  EXPECT_LE(g2, 20.0);
+  // Requirement met: session 9 measured 4.60° (1.38-5.29° over --seed 1..8). Session 6
+  // measured 16.54° when the nadir phase had not acquired before the pre-pass (docs/POINTING.md
+  // "Session 9").
+  EXPECT_LE(g2, 10.0);
+  EXPECT_GT(num(j["pointing_max_elevation_deg"], 0.0), 70.0);  // the 77° pass was flown
 }
 
 TEST(SimPointing, SlewFromRestAboutThePassAxis) {
