@@ -15,7 +15,7 @@ inline constexpr const char* kCommandHelp[] = {
     "Magnetorquer set to use: 1 without iron core (default), 2 with iron core. Saved in EEPROM.",
     "Enable magnetorquer driver DRIVER (1..9), overriding the supervisor. Saved in EEPROM (drivers_enabled). Not during DIAGNOSTICS (its coil test owns the drivers).",
     "Disable magnetorquer driver DRIVER (1..9). Saved in EEPROM (drivers_enabled). Not during DIAGNOSTICS.",
-    "Reference to track in POINTING (Table H.2): 1 Nuuk, 2 Aalborg, 3 Earth centre, 4 Sun, 5/6 user attitudes (SET_ATTITUDE_REF_5/6); 7 (ours) slew test: from the attitude at entry, 0.75 deg/s about the orbit normal (the turn of a zenith pass, 6.6.2). Saved in EEPROM.",
+    "Reference to track in POINTING (Table H.2): 1 Nuuk, 2 Aalborg, 3 Earth centre, 4 Sun, 5/6 user attitudes (SET_ATTITUDE_REF_5/6); 7 (ours) slew test: from the attitude at entry, ramped to 0.75 deg/s in 120 s about the orbit normal (the turn of a zenith pass, 6.6.2). Saved in EEPROM.",
     "Set step STEP of the TEST sequence: dipole command m_B = (m_x, m_y, m_z)/127 of full scale for DURATION seconds. Saved in EEPROM.",
     "DETUMBLE -> POINTING threshold; must stay below omega_hys2 and omega_hys3. Saved in EEPROM.",
     "POINTING -> DETUMBLE threshold; must stay above omega_hys1. Saved in EEPROM.",
