@@ -2,18 +2,19 @@
 //   1 Hz (estimation slot, after EstimationTask::step): reference selected by the config
 //        parameter point_ref (Table H.2 ADCS2_POINT_REF: 1 Nuuk, 2 Aalborg = ground-station
 //        tracking at ref_lat/ref_lon with a 10° mask, 3 Earth centre = nadir / orbit frame,
-//        4 Sun, 5/6 the user slots ref_q15 as inertial holds, 7 a slew from the attitude at
-//        entry about the orbit normal at 0.75°/s, control/pointing/slew.hpp), re-read every step so a
-//        POINT_REF / parameter telecommand takes effect within a second; the projected-PD law
-//        (control/pointing/controller.hpp) on the estimate q_BN, omega_BN_B, the measured field
-//        (minus the estimated magnetometer bias) and the onboard orbit → coil dipole. With
-//        the LQR law (configure_lqr, the default) the nadir reference (3) uses the
-//        time-varying LQR (control/pointing/lqr.hpp) whenever LqrSchedule has a gain for now
-//        and the error is below its handover angle, the PD otherwise. Ground-station refs
-//        (1, 2) and the slew (7) use the pass PD (PointingConfig::tracking()): above the mask on the site's
-//        reference; below it, from the pre-pass elevation (−30°) on the same line of sight, so
-//        the body has turned before AOS; further below, nadir (as reference 3). reference()
-//        stays the masked one (undefined below the mask), which the pass metrics score.
+//        4 Sun, 5/6 the user slots ref_q15 as inertial holds, 7 the slew: from the attitude
+//        at entry, ramped to 0.75°/s in 120 s about the orbit normal, control/pointing/
+//        slew.hpp), re-read every step so a POINT_REF / parameter telecommand takes effect
+//        within a second; the projected-PD law (control/pointing/controller.hpp) on the
+//        estimate q_BN, omega_BN_B, the measured field (minus the estimated magnetometer bias)
+//        and the onboard orbit → coil dipole. With the LQR law (configure_lqr, the default)
+//        the nadir reference (3) uses the time-varying LQR (control/pointing/lqr.hpp) whenever
+//        LqrSchedule has a gain for now and the error is below its handover angle, the PD
+//        otherwise. The slew (7) uses the pass PD (PointingConfig::tracking()), and so do the
+//        ground-station refs (1, 2): above the mask on the site's reference; below it, from the
+//        pre-pass elevation (−30°) on the same line of sight, so the body has turned before
+//        AOS; further below, nadir (as reference 3). reference() stays the masked one
+//        (undefined below the mask), which the pass metrics score.
 //   10 Hz (control slot): the app hands dipole() to the detumble chain's scaling / PWM /
 //        measurement-window path (DetumbleChain::set_external_dipole) while in POINTING.
 // Invalid estimate, orbit, field or reference: dipole invalid (the chain drives zero) and
