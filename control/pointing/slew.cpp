@@ -2,17 +2,20 @@
 
 #include <cmath>
 
+#include "control/pointing/inertial_hold.hpp"
+
 namespace adcs::control::pointing {
 
 SlewStart slew_start(const Quatf& q_BN, const NavInput& nav, float rate_rad_s, float accel_rad_s2) {
   SlewStart s;
   const Vec3f h = nav.r_N_km.cross(nav.v_N_km_s);
   const float hn = h.norm();
-  if (!nav.valid || !(hn > 1e-3F) || !(std::abs(q_BN.norm() - 1.0F) < 1e-3F) || !(rate_rad_s >= 0.0F) ||
-      !std::isfinite(rate_rad_s) || !(accel_rad_s2 > 0.0F) || !std::isfinite(accel_rad_s2)) {
+  const StampedReference start = inertial_hold_reference(q_BN, nav.t_us);  // unit check, normalised
+  if (!nav.valid || !(hn > 1e-3F) || !start.valid || !(rate_rad_s >= 0.0F) || !std::isfinite(rate_rad_s) ||
+      !(accel_rad_s2 > 0.0F) || !std::isfinite(accel_rad_s2)) {
     return s;
   }
-  s.q_R0N = math::normalized(q_BN);
+  s.q_R0N = start.value.q_RN;
   s.axis_N = h / hn;
   s.rate_rad_s = rate_rad_s;
   s.accel_rad_s2 = accel_rad_s2;
