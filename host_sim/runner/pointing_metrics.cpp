@@ -108,7 +108,8 @@ void PointingMetrics::update(double t, double dt, const math::Quatd& q_BN, const
 void PointingMetrics::write(nlohmann::ordered_json& j) const {
   j["pointing_entry_s"] = null_or(entry_t_);
   j["acquisition_time_s"] = acquired_t_ >= 0.0 ? nlohmann::ordered_json(acquired_t_ - entry_t_) : nlohmann::ordered_json(nullptr);
-  std::vector<double> err[2], eul[2][3], know, ctrl;
+  std::vector<double> err[2], eul[2][3], know, ctrl, settled[2], settled_know;
+  const double settled_t = acquired_t_ + orbit_s_;
   for (const Sample& s : samples_) {
     if (s.know_deg >= 0.0) {  // every sample in POINTING with a valid reference
       know.push_back(s.know_deg);
@@ -117,6 +118,10 @@ void PointingMetrics::write(nlohmann::ordered_json& j) const {
     if (acquired_t_ < 0.0 || s.t < acquired_t_) continue;
     const int k = s.sunlit ? 0 : 1;
     err[k].push_back(s.err_deg);
+    if (s.t >= settled_t) {
+      settled[k].push_back(s.err_deg);
+      if (s.know_deg >= 0.0) settled_know.push_back(s.know_deg);
+    }
     for (int i = 0; i < 3; ++i) eul[k][i].push_back(s.euler_deg[i]);
   }
   nlohmann::ordered_json pe, pu;
@@ -138,6 +143,10 @@ void PointingMetrics::write(nlohmann::ordered_json& j) const {
   j["pointing_error_by_ref_deg"] = by;
   j["pointing_euler_two_sigma_deg"] = pu;
   nlohmann::ordered_json kn = block(know), ct = block(ctrl);
+  j["pointing_settled_deg"] = {{"from_s", acquired_t_ >= 0.0 ? nlohmann::ordered_json(settled_t - entry_t_) : nlohmann::ordered_json(nullptr)},
+                                {"sunlit", block(settled[0])},
+                                {"eclipse", block(settled[1])},
+                                {"knowledge", block(settled_know)}};
   j["pointing_knowledge_error_deg"] = {{"p95", kn["p95"]}, {"max", kn["max"]}};
   j["pointing_control_error_deg"] = {{"p95", ct["p95"]}, {"max", ct["max"]}};
   j["avg_power_mW_pointing"] = t_pointing_ > 0.0 ? nlohmann::ordered_json(1e3 * e_pointing_J_ / t_pointing_) : nlohmann::ordered_json(nullptr);

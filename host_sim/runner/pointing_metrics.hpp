@@ -15,6 +15,11 @@
 //   pointing_knowledge_error_deg  {p95, max}: estimate vs truth, every sample in POINTING with a
 //                                 valid reference (not gated by acquisition)
 //   pointing_control_error_deg    {p95, max}: estimate vs reference (the controller's own view)
+//   pointing_settled_deg          diagnostic, not an acceptance metric: {from_s, sunlit, eclipse,
+//                                 knowledge} blocks as pointing_error_deg over the samples from
+//                                 one orbit after acquisition on (from_s: that time after the
+//                                 entry; null blocks if the run ends first); separates the hold
+//                                 from what the capture leaves behind (docs/POINTING.md "Session 10")
 //   avg_power_mW_pointing         coils + drivers averaged over the time in POINTING
 //   pointing_error_by_ref_deg     {"1".."7": {p95, two_sigma, max, mean, n}}: every sample with a
 //                                 valid reference of that point_ref, no acquisition gate (the
@@ -47,6 +52,8 @@ class PointingMetrics {
   /// [W], whether the board is in POINTING, and its pointing task (nullptr if unpowered).
   void update(double t, double dt, const math::Quatd& q_BN, const math::Vec3d& omega_BN_B, double illumination,
               double power_W, bool pointing, const fw::PointingTask* task, const fw::EstimationTask* est);
+  /// [s] orbit period: the settling time of pointing_settled_deg (default: 630 km circular).
+  void set_orbit_period(double s) { orbit_s_ = s; }
   bool any() const { return entry_t_ >= 0.0; }
   void write(nlohmann::ordered_json& j) const;
 
@@ -60,6 +67,7 @@ class PointingMetrics {
     int ref_id = 0;
   };
   double entry_t_ = -1.0;
+  double orbit_s_ = 5830.0;
   double below_since_ = -1.0;   // start of the present run below the requirement
   double acquired_t_ = -1.0;
   double slew_t_ = -1.0;

@@ -71,6 +71,9 @@ TEST(SimPointing, NadirWithEstimatorInTheLoop) {
   report("H.nadir.acquisition_time", num(j["acquisition_time_s"]), "s", "(after the POINTING entry)", true);
   report("H.nadir.knowledge_error_p95", num(j["pointing_knowledge_error_deg"]["p95"]), "deg", "(estimate vs truth)", true);
   report("H.nadir.control_error_p95", num(j["pointing_control_error_deg"]["p95"]), "deg", "(estimate vs reference)", true);
+  const Json& st = j["pointing_settled_deg"];  // diagnostic: from one orbit after acquisition
+  report("H.nadir.settled_two_sigma_sunlit", num(st["sunlit"]["two_sigma"]), "deg", "(diagnostic)", true);
+  report("H.nadir.settled_knowledge_two_sigma", num(st["knowledge"]["two_sigma"]), "deg", "(diagnostic)", true);
   // Asserted: what works. With the firmware's time-varying LQR and its waypoint capture
   // (session 8) the loop acquires 3 362 s after entry and meets the requirement (2σ 5.72° sunlit
   // / 9.91° eclipse, Euler ≤ 8.87°); the goals are missed (docs/POINTING.md "Session 8";
@@ -84,6 +87,11 @@ TEST(SimPointing, NadirWithEstimatorInTheLoop) {
   EXPECT_LE(pw, 65.0);
   EXPECT_LE(num(j["pointing_knowledge_error_deg"]["p95"]), 4.0);  // 3.04 measured (session 3: 2–6)
   EXPECT_GT(num(j["pointing_states"]["active"], 0.0), 0.9 * 10.0 * num(j["pointing_time_s"], 0.0));
+  // The settled window starts one orbit after the acquisition and holds that many fewer samples
+  // (10 Hz) than the acquisition window.
+  EXPECT_NEAR(num(st["from_s"]), num(j["acquisition_time_s"]) + num(j["orbit_period_s"]), 1e-6);
+  const auto n_of = [](const Json& b) { return num(b["sunlit"]["n"], 0.0) + num(b["eclipse"]["n"], 0.0); };
+  EXPECT_NEAR(n_of(e) - n_of(st), 10.0 * num(j["orbit_period_s"]), 2.0);
 }
 
 TEST(SimPointing, NadirHoldFromTheReference) {
@@ -149,7 +157,7 @@ TEST(SimPointing, MonteCarloNadir) {
   // Euler axis); over the runs: p95 of the per-run two_sigma against the goals 5 / 8 deg.
   // CI: 5 runs of 600 s + 1.5 orbits (ASan); verify: 50 full runs.
   const int runs = adcs::test::scaled(5, 50);
-  std::vector<double> s2, e2;
+  std::vector<double> s2, e2, settled_s2, settled_e2;  // settled: diagnostic (pointing_settled_deg)
   int missed = 0, entered = 0;
   for (int i = 0; i < runs; ++i) {
     adcs::sim::LoadOptions lo;
@@ -171,11 +179,18 @@ TEST(SimPointing, MonteCarloNadir) {
                 j["pointing_euler_two_sigma_deg"].dump().c_str());
     s2.push_back(a);
     e2.push_back(b);
+    const Json& st = j["pointing_settled_deg"];
+    if (st["sunlit"]["two_sigma"].is_number()) settled_s2.push_back(num(st["sunlit"]["two_sigma"]));
+    if (st["eclipse"]["two_sigma"].is_number()) settled_e2.push_back(num(st["eclipse"]["two_sigma"]));
   }
   const double ps = adcs::sim::percentile_linear(s2, 0.95), pe = adcs::sim::percentile_linear(e2, 0.95);
   report("H.mc.runs_missing_requirement", missed, "runs", "0", missed == 0);
   report("H.mc.p95_two_sigma_sunlit", ps, "deg", "<= 5", ps <= 5.0);
   report("H.mc.p95_two_sigma_eclipse", pe, "deg", "<= 8", pe <= 8.0);
+  if (!settled_s2.empty() && !settled_e2.empty()) {  // the hold without the capture's remainder
+    report("H.mc.p95_settled_two_sigma_sunlit", adcs::sim::percentile_linear(settled_s2, 0.95), "deg", "(diagnostic)", true);
+    report("H.mc.p95_settled_two_sigma_eclipse", adcs::sim::percentile_linear(settled_e2, 0.95), "deg", "(diagnostic)", true);
+  }
   EXPECT_EQ(entered, runs);  // every run reached POINTING (acquisition: not yet, see the rows)
 }
 
