@@ -52,8 +52,8 @@ class PointingMetrics {
   /// [W], whether the board is in POINTING, and its pointing task (nullptr if unpowered).
   void update(double t, double dt, const math::Quatd& q_BN, const math::Vec3d& omega_BN_B, double illumination,
               double power_W, bool pointing, const fw::PointingTask* task, const fw::EstimationTask* est);
-  /// [s] orbit period: the settling time of pointing_settled_deg (default: 630 km circular).
-  void set_orbit_period(double s) { orbit_s_ = s; }
+  /// orbit_period_s [s]: the settling time of pointing_settled_deg.
+  explicit PointingMetrics(double orbit_period_s) : orbit_s_(orbit_period_s) {}
   bool any() const { return entry_t_ >= 0.0; }
   void write(nlohmann::ordered_json& j) const;
 
@@ -66,8 +66,8 @@ class PointingMetrics {
     bool sunlit = false;
     int ref_id = 0;
   };
+  double orbit_s_;
   double entry_t_ = -1.0;
-  double orbit_s_ = 5830.0;
   double below_since_ = -1.0;   // start of the present run below the requirement
   double acquired_t_ = -1.0;
   double slew_t_ = -1.0;

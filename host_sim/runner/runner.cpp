@@ -251,8 +251,7 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
   AttitudeMetrics attitude;  // issue G: ADCS2 estimation task vs truth
   attitude.set_truth_residual_dipole(sc.spacecraft.residual_dipole_B);
   CommandSchedule commands(sc.commands);  // issue H: [[commands]] at t_s
-  PointingMetrics pointing;  // issue H: true attitude vs the ADCS2 reference in POINTING
-  pointing.set_orbit_period(envm.orbit_period_s());
+  PointingMetrics pointing(envm.orbit_period_s());  // issue H: true attitude vs the ADCS2 reference in POINTING
   for (auto& n : nodes)
     if (n->estimation() != nullptr)
       if (!ok(n->set_estimation(estimation_config(sc, envm)))) throw std::runtime_error("estimation: TLE refused");
