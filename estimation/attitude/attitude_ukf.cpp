@@ -91,6 +91,15 @@ Status AttitudeUkf<T, kBias>::configure(const UkfConfig<T>& cfg) {
 }
 
 template <class T, bool kBias>
+Status AttitudeUkf<T, kBias>::set_rate_process_noise(T q_omega) {
+  if (!configured_ || cfg_.gyro_propagation || !(q_omega >= T(0)) || !std::isfinite(q_omega)) {
+    return Status::InvalidArgument;
+  }
+  for (int i = 3; i < 6; ++i) Q_(i, i) = q_omega;
+  return Status::Ok;
+}
+
+template <class T, bool kBias>
 Status AttitudeUkf<T, kBias>::init(const Quat<T>& q_BN, const Vec3<T>& omega_BN_B, TimeUs t_us,
                                    const UkfBiasMemory<T>* bias) {
   if (!configured_) return Status::NotReady;

@@ -165,6 +165,10 @@ class AttitudeUkf {
   /// Replaces P (ground command / test hook). Must be finite and symmetric; it is checked for
   /// positive definiteness at the next step (Cholesky), which resets it to P0 if not.
   Status set_covariance(const MatL& P);
+  /// Replaces the rate process noise Q_ω (rad²/s² per step, all three axes) of the dynamics
+  /// model, e.g. scheduled by mode (firmware EstimationTask). InvalidArgument when negative,
+  /// not finite, not configured, or with gyro_propagation (where Q_ω is the gyro's noise).
+  [[nodiscard]] Status set_rate_process_noise(T q_omega);
   bool initialised() const { return init_; }
   void stop() { init_ = false; out_.valid = false; }
 

@@ -98,6 +98,12 @@ struct EstimationConfig {
   //! initialisation error with an uncorrected 5 µT magnetometer bias (seed 1e-3: 3.6°)
   float p0_attitude = 1e-2f;
   float q_omega = 1e-9f;                  //!< [rad²/s²] rate process noise per step (ukf_tuning.hpp)
+  //! [rad²/s²] the same while POINTING follows nadir with the nadir law (set_nadir_pointing):
+  //! the rate then follows the gyro within ≈ 3.5 s instead of ≈ 35 s (√(R_gyro / Q_ω)), so a
+  //! torque the dynamics model misses does not lag into the LQR's rate feedback
+  //! (docs/POINTING.md "Session 11"). q_omega stays elsewhere: issue G's accuracy, and passes,
+  //! whose tracking law is hurt by the noisier rate.
+  float q_omega_nadir = 1e-7f;
   //! Sun source: false = the six photodiodes (seed 001 §3.1.3, default); true = the twelve
   //! tilted cells (seed 000 §5.4, Grubin + least squares) on ADC channels cell_channel0 + k,
   //! V = I · cell_V_per_A, temperature of the cell's face from the sun-panel driver.
@@ -182,6 +188,9 @@ class EstimationTask {
   const Stamped<drivers::GyroSample>& last_gyro() const { return last_gyro_; }
   /// FDI (docs/MODES.md): false leaves the gyro out of the filter (UKF on its dynamics model).
   void set_gyro_usable(bool on) { gyro_usable_ = on; }
+  /// true while POINTING follows nadir (PointingTask::nadir_law): the UKF's rate process noise is
+  /// EstimationConfig::q_omega_nadir from the next step() on, q_omega otherwise.
+  void set_nadir_pointing(bool on) { nadir_ = on; }
   bool gyro_usable() const { return gyro_usable_; }
   /// One sun-panel read now (DIAGNOSTICS sensor check); invalid when not configured.
   Stamped<drivers::SunPanelsSample> read_sun_panels(TimeUs now_us) { return sun_panels_.read(now_us); }
@@ -225,6 +234,7 @@ class EstimationTask {
 
   EstimationConfig cfg_{};
   bool configured_ = false;
+  bool nadir_ = false;
   est::Sgp4 sgp4_{};
   est::IgrfModel<float, est::kIgrfOnboardDegree> igrf_{};
   double igrf_day_ = -1.0;                 // JD day of the last set_date

@@ -103,6 +103,7 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   tm_.saturated_axes = 0;
   tm_.law = PointLaw::None;
   tm_.pass = PassPhase::None;
+  nadir_law_ = false;
   if (!active || params.point_ref != 7) slew_.valid = false;  // ref 7 starts again at each entry
   if (!active) {
     tm_.state = PointState::Inactive;
@@ -174,6 +175,7 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   in.t_us = now_us;
   in.valid = true;
   const bool nadir = law == PointLaw::Nadir;
+  nadir_law_ = nadir;
   if (lqr_enabled_ && nadir) lqr_.step(now_us, est, math::attitude_error(in.q_BN, ctrl.value.q_RN));
   const cp::LqrGainTable* table = lqr_enabled_ && nadir ? lqr_.table(now_us) : nullptr;
   if (law == PointLaw::Track) {

@@ -101,6 +101,9 @@ class PointingTask {
   const control::pointing::StampedReference& reference() const { return ref_; }
   const control::pointing::PointingOutput& output() const { return out_; }
   const PointingTelemetry& telemetry() const { return tm_; }
+  /// The last step followed nadir with the nadir law (ref 3, or a ground-station ref between
+  /// passes): the estimator's rate process noise follows it (EstimationTask::set_nadir_pointing).
+  bool nadir_law() const { return nadir_law_; }
 
  private:
   control::pointing::StampedReference select(std::uint8_t id, const modes::ConfigParams& p,
@@ -121,6 +124,7 @@ class PointingTask {
   control::pointing::StampedReference ref_{};
   control::pointing::PointingOutput out_{};
   PointingTelemetry tm_{};
+  bool nadir_law_ = false;
 };
 
 }  // namespace adcs::fw

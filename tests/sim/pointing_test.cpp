@@ -75,8 +75,9 @@ TEST(SimPointing, NadirWithEstimatorInTheLoop) {
   report("H.nadir.settled_two_sigma_sunlit", num(st["sunlit"]["two_sigma"]), "deg", "(diagnostic)", true);
   report("H.nadir.settled_knowledge_two_sigma", num(st["knowledge"]["two_sigma"]), "deg", "(diagnostic)", true);
   // Asserted: what works. With the firmware's time-varying LQR and its waypoint capture
-  // (session 8) the loop acquires 3 362 s after entry and meets the requirement (2σ 5.72° sunlit
-  // / 9.91° eclipse, Euler ≤ 8.87°); the goals are missed (docs/POINTING.md "Session 8";
+  // (session 8) and the nadir rate process noise of the UKF (session 11) the loop acquires
+  // 2 793 s after entry and meets the requirement (2σ 6.39° sunlit / 7.37° eclipse); the
+  // sunlit goal is missed (docs/POINTING.md "Session 11"; session 8: 3 362 s, 5.72 / 9.91°;
   // session 7: 3 682 s, 5.28 / 4.98°). The acquisition varies (Monte Carlo: 2 200–11 200 s),
   // hence the loose time bound.
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
@@ -128,7 +129,7 @@ TEST(SimPointing, GroundStationPassAalborg) {
   std::printf("aalborg pass: %s\n", g.dump().c_str());
   report("H.groundstation.two_sigma_above_mask", g2, "deg", "<= 10", g2 <= 10.0);
   EXPECT_TRUE(j["pointing_entry_s"].is_number());
-  // Requirement met: session 9 measured 4.60° (1.38-5.29° over --seed 1..8). Session 6
+  // Requirement met: session 9 measured 4.60° (1.38-5.29° over --seed 1..8), session 11 4.94°. Session 6
   // measured 16.54° when the nadir phase had not acquired before the pre-pass (docs/POINTING.md
   // "Session 9").
   EXPECT_LE(g2, 10.0);

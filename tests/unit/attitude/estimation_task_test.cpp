@@ -2,7 +2,8 @@
 // static board-ADC stand-in (gyros at the null voltage, photodiodes lit for a fixed Sun):
 // malformed TLE refused; no ADC → no init (WaitingInit), never a valid output; a clock 40
 // years past the TLE epoch → NoOrbit with the reason (IGRF date) in telemetry; NaN-free output and
-// 10 Hz gyro bookkeeping when running; eclipse from the onboard model gates the Sun.
+// 10 Hz gyro bookkeeping when running; eclipse from the onboard model gates the Sun; the
+// nadir-pointing rate process noise (set_nadir_pointing) makes the rate follow the gyro faster.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +23,7 @@ class StaticAdc final : public hal::Adc {
   Status read(std::uint8_t ch, std::uint16_t& counts) override {
     double v = 0.0;
     if (ch <= 2) v = 1.35;  // gyros: zero rate
+    if (ch == 0) v += gyro_x_V;
     if (ch >= 3 && ch <= 8) {
       const double s[3] = {0.6, 0.5, 0.62};
       const int f = ch - 3;
@@ -34,6 +36,7 @@ class StaticAdc final : public hal::Adc {
   }
   std::uint8_t resolution_bits() const override { return 16; }
   std::uint32_t reference_uV() const override { return 3300000u; }
+  double gyro_x_V = 0.0;  //!< [V] added to the x gyro's null voltage
 };
 
 fw::EstimationConfig config(int year, int month, int day, int hour, int minute) {
@@ -128,6 +131,38 @@ TEST(EstimationTask, RunsFiniteWithSensorsAndCountsGyroSamples) {
   // Sun vector from the stand-in currents: direction (0.6, 0.5, 0.62) normalised.
   const math::Vec3f s = math::Vec3f(0.6f, 0.5f, 0.62f).normalized();
   EXPECT_GT(t.sun_measurement().value.s_B.dot(s), std::cos(0.05f));
+}
+
+// set_nadir_pointing(true): Q_ω = q_omega_nadir (1e-7 rad²/s²), so the rate estimate follows a
+// step of the gyro within a few seconds (Kalman time constant √(R_gyro / Q_ω) ≈ 3.5 s against
+// ≈ 35 s with the default 1e-9); the bias state takes part of the step in both, so after 10 s
+// the rate has followed 76 % of the step with it and 12 % without it.
+TEST(EstimationTask, PointingRateNoiseFollowsTheGyroFaster) {
+  constexpr float kStep = 0.01f;  // [rad/s] 0.57°/s about x
+  float followed[2] = {0.0f, 0.0f};
+  for (int k = 0; k < 2; ++k) {
+    fw::EstimationTask t;
+    StaticAdc adc;
+    fw::EstimationConfig c = config(2009, 10, 6, 20, 11);
+    c.trust_sigma_rad = 1.0f;
+    ASSERT_EQ(t.configure(c, &adc), Status::Ok);
+    t.set_nadir_pointing(k == 1);
+    TimeUs now = 0;
+    run_seconds(t, 60, now);
+    const float w0 = t.output().value.omega_BN_B.x();
+    adc.gyro_x_V = kStep * 0.85944;  // AnalogGyroConfig sensitivity
+    run_seconds(t, 10, now);
+    followed[k] = (t.output().value.omega_BN_B.x() - w0) / kStep;
+  }
+  EXPECT_LT(followed[0], 0.3f);  // measured 0.116
+  EXPECT_GT(followed[1], 0.6f);  // measured 0.763
+  EXPECT_LE(followed[1], 1.05f);
+  fw::EstimationTask bad;
+  fw::EstimationConfig c = config(2009, 10, 6, 20, 11);
+  c.q_omega_nadir = -1e-7f;
+  EXPECT_EQ(bad.configure(c, nullptr), Status::InvalidArgument);
+  c.q_omega_nadir = NAN;
+  EXPECT_EQ(bad.configure(c, nullptr), Status::InvalidArgument);
 }
 
 // The estimate is flagged valid from the first step whose 1σ is at or below trust_sigma_rad

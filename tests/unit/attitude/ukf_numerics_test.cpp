@@ -54,6 +54,33 @@ TEST(UkfNumerics, PredictMatchesLinearCovariancePropagation) {
   EXPECT_EQ(f.output().t_us, 1000000u);
 }
 
+TEST(UkfNumerics, RateProcessNoiseCanBeReplaced) {
+  // As above (ω = 0, no measurement, dt = 1 s): P_ωω' = P_ωω + Q_ω, now with the replaced
+  // Q_ω = 3e-4 instead of the configured 1e-5; the attitude and bias states keep theirs.
+  auto f = make<est::AttitudeUkf6d>();
+  EXPECT_EQ(f.set_rate_process_noise(3e-4), Status::Ok);
+  ASSERT_EQ(f.init(Quatd::identity(), Vec3d::Zero(), 0), Status::Ok);
+  UkfInput<double> in;
+  in.t_us = 1000000;
+  in.dt_s = 1.0;
+  ASSERT_EQ(f.step(in), Status::Ok);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(f.covariance()(i + 3, i + 3), 1e-3 + 3e-4, 1e-9) << i;
+  EXPECT_NEAR(f.covariance()(0, 0), 1.001e-3 + 0.25 * 1.3e-3, 1e-3 * 1.33e-3);
+  // Refused, and nothing changed: negative, NaN, before configure, with gyro propagation.
+  EXPECT_EQ(f.set_rate_process_noise(-1e-9), Status::InvalidArgument);
+  EXPECT_EQ(f.set_rate_process_noise(std::numeric_limits<double>::quiet_NaN()), Status::InvalidArgument);
+  est::AttitudeUkf6d unconfigured;
+  EXPECT_EQ(unconfigured.set_rate_process_noise(1e-9), Status::InvalidArgument);
+  UkfConfig<double> gp;
+  gp.gyro_propagation = true;
+  auto g = make<est::AttitudeUkf6d>(gp);
+  EXPECT_EQ(g.set_rate_process_noise(1e-9), Status::InvalidArgument);
+  in.t_us = 2000000;
+  const double p_before = f.covariance()(3, 3);
+  ASSERT_EQ(f.step(in), Status::Ok);
+  EXPECT_NEAR(f.covariance()(3, 3), p_before + 3e-4, 1e-9);
+}
+
 TEST(UkfNumerics, GyroOnlyUpdateIsTheScalarKalmanUpdate) {
   // Rate block only: ẑ = ω, so P_ωω+ = P R / (P + R) and ω+ = ω + P/(P+R) (z − ω).
   auto f = make<est::AttitudeUkf6d>();

@@ -37,6 +37,7 @@ TEST(PointingTask, InactiveOutsidePointing) {
   p.step(1000000, false, adcs::modes::ConfigParams{}, est, field_sample());
   EXPECT_EQ(p.telemetry().state, PointState::Inactive);
   EXPECT_FALSE(p.dipole().valid);
+  EXPECT_FALSE(p.nadir_law());  // the estimator keeps its default rate process noise
   EXPECT_EQ(p.telemetry().steps, 1U);
 }
 
@@ -54,6 +55,7 @@ TEST(PointingTask, NoOrbitWithoutTleThenNoEstimateWithoutSensors) {
   p.step(1000000, true, adcs::modes::ConfigParams{}, est, field_sample());
   EXPECT_EQ(p.telemetry().state, PointState::NoEstimate);
   EXPECT_FALSE(p.dipole().valid);
+  EXPECT_FALSE(p.nadir_law());  // ref 3 selected, but no law ran
   EXPECT_EQ(p.telemetry().active_steps, 0U);
 }
 
