@@ -188,10 +188,10 @@ class EstimationTask {
   const Stamped<drivers::GyroSample>& last_gyro() const { return last_gyro_; }
   /// FDI (docs/MODES.md): false leaves the gyro out of the filter (UKF on its dynamics model).
   void set_gyro_usable(bool on) { gyro_usable_ = on; }
+  bool gyro_usable() const { return gyro_usable_; }
   /// true while POINTING follows nadir (PointingTask::nadir_law): the UKF's rate process noise is
   /// EstimationConfig::q_omega_nadir from the next step() on, q_omega otherwise.
   void set_nadir_pointing(bool on) { nadir_ = on; }
-  bool gyro_usable() const { return gyro_usable_; }
   /// One sun-panel read now (DIAGNOSTICS sensor check); invalid when not configured.
   Stamped<drivers::SunPanelsSample> read_sun_panels(TimeUs now_us) { return sun_panels_.read(now_us); }
   /// 10 Hz, after the control period: the coil dipole it realised (m_avg_B_uAm2) into the
