@@ -150,7 +150,7 @@ TEST(EstimationTask, PointingRateNoiseFollowsTheGyroFaster) {
     TimeUs now = 0;
     run_seconds(t, 60, now);
     const float w0 = t.output().value.omega_BN_B.x();
-    adc.gyro_x_V = kStep * 0.85944;  // AnalogGyroConfig sensitivity
+    adc.gyro_x_V = double(kStep * c.gyro.sensitivity_V_per_rad_s[0]);
     run_seconds(t, 10, now);
     followed[k] = (t.output().value.omega_BN_B.x() - w0) / kStep;
   }
