@@ -224,7 +224,10 @@ void Adcs2App::estimation_slot(void* self, TimeUs now_us) {
   app->chain_.housekeeping(now_us);
   const ModeDecision d = app->modes_.decide();
   const bool run = estimator_runs(d, app->modes_.mode());
-  app->est_.set_nadir_pointing(pointing_drives(d) && app->point_.nadir_law());  // previous step's law
+  const bool nadir = pointing_drives(d) && app->point_.nadir_law();  // the previous step's law
+  app->est_.set_rate_noise(!nadir                      ? RateNoise::Default
+                           : app->point_.nadir_held() ? RateNoise::NadirHold
+                                                      : RateNoise::NadirCapture);
   if (run) app->est_.step(now_us, app->chain_.telemetry());  // issue G: SGP4/IGRF/Sun + Wahba/UKF
   if (app->est_.configured()) {
     const auto& e = app->est_.output();

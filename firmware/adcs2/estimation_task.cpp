@@ -1,6 +1,7 @@
 #include "firmware/adcs2/estimation_task.hpp"
 
 #include <cmath>
+#include <initializer_list>
 
 #include "estimation/attitude/ukf_tuning.hpp"
 #include "estimation/attitude/wahba.hpp"
@@ -33,7 +34,9 @@ Status EstimationTask::configure(const EstimationConfig& cfg, hal::Adc* adc) {
   tm_ = EstimationTelemetry{};
   out_ = Stamped<AttitudeEstimate>{};
   if (cfg.tle_line1 == nullptr || cfg.tle_line2 == nullptr) return Status::InvalidArgument;
-  if (!(cfg.q_omega_nadir >= 0.0f) || !std::isfinite(cfg.q_omega_nadir)) return Status::InvalidArgument;
+  for (const float q : {cfg.q_omega_nadir, cfg.q_omega_hold}) {
+    if (!(q >= 0.0f) || !std::isfinite(q)) return Status::InvalidArgument;
+  }
   est::Tle tle;
   if (!est::parse_tle(cfg.tle_line1, cfg.tle_line2, tle).ok()) return Status::InvalidArgument;
   if (sgp4_.init(tle) != est::Sgp4Error::None) return Status::InvalidArgument;
@@ -291,8 +294,11 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   // The coils' torque on the dynamics model (issue H), plus the converged residual dipole.
   const math::Vec3f fed_B = res_.valid ? res_.value : math::Vec3f(math::Vec3f::Zero());
   in.dipole_B = dipole_B + fed_B;
-  if (!cfg_.gyro_propagation) {  // both values checked by configure(): Ok by construction
-    (void)ukf_.set_rate_process_noise(nadir_ ? cfg_.q_omega_nadir : cfg_.q_omega);
+  if (!cfg_.gyro_propagation) {  // the values checked by configure(): Ok by construction
+    const float q = rate_noise_ == RateNoise::NadirHold      ? cfg_.q_omega_hold
+                    : rate_noise_ == RateNoise::NadirCapture ? cfg_.q_omega_nadir
+                                                             : cfg_.q_omega;
+    (void)ukf_.set_rate_process_noise(q);
   }
   const Status s = ukf_.step(in);
   const auto& e = ukf_.output();

@@ -49,6 +49,13 @@ inline math::Mat3f table_b2_inertia_B() {
   return j;
 }
 
+/// Which rate process noise the UKF runs with (EstimationTask::set_rate_noise).
+enum class RateNoise : std::uint8_t {
+  Default = 0,   //!< EstimationConfig::q_omega (issue G's tuning; passes)
+  NadirCapture,  //!< q_omega_nadir: POINTING with the nadir law
+  NadirHold,     //!< q_omega_hold: the nadir hold has settled
+};
+
 struct EstimationConfig {
   const char* tle_line1 = nullptr;        //!< NUL-terminated TLE (copied into the Tle at configure)
   const char* tle_line2 = nullptr;
@@ -98,12 +105,17 @@ struct EstimationConfig {
   //! initialisation error with an uncorrected 5 µT magnetometer bias (seed 1e-3: 3.6°)
   float p0_attitude = 1e-2f;
   float q_omega = 1e-9f;                  //!< [rad²/s²] rate process noise per step (ukf_tuning.hpp)
-  //! [rad²/s²] the same while POINTING follows nadir with the nadir law (set_nadir_pointing):
+  //! [rad²/s²] the same while POINTING follows nadir with the nadir law (set_rate_noise):
   //! the rate then follows the gyro within ≈ 3.5 s instead of ≈ 35 s (√(R_gyro / Q_ω)), so a
   //! torque the dynamics model misses does not lag into the LQR's rate feedback
   //! (docs/POINTING.md "Session 11"). q_omega stays elsewhere: issue G's accuracy, and passes,
   //! whose tracking law is hurt by the noisier rate.
   float q_omega_nadir = 1e-7f;
+  //! [rad²/s²] the same once the nadir hold has settled (PointingTask::nadir_held): ≈ 7.8 s.
+  //! The capture needs the fast rate loop; the settled hold is better with less rate noise
+  //! (docs/POINTING.md "Session 12": settled median 6.85° → 6.57° on Monte Carlo 50; 1e-9 in
+  //! the hold loses 7 runs).
+  float q_omega_hold = 2e-8f;
   //! Sun source: false = the six photodiodes (seed 001 §3.1.3, default); true = the twelve
   //! tilted cells (seed 000 §5.4, Grubin + least squares) on ADC channels cell_channel0 + k,
   //! V = I · cell_V_per_A, temperature of the cell's face from the sun-panel driver.
@@ -189,9 +201,10 @@ class EstimationTask {
   /// FDI (docs/MODES.md): false leaves the gyro out of the filter (UKF on its dynamics model).
   void set_gyro_usable(bool on) { gyro_usable_ = on; }
   bool gyro_usable() const { return gyro_usable_; }
-  /// true while POINTING follows nadir (PointingTask::nadir_law): the UKF's rate process noise is
-  /// EstimationConfig::q_omega_nadir from the next step() on, q_omega otherwise.
-  void set_nadir_pointing(bool on) { nadir_ = on; }
+  /// The UKF's rate process noise from the next step() on: EstimationConfig::q_omega,
+  /// q_omega_nadir while POINTING follows nadir with the nadir law (PointingTask::nadir_law),
+  /// q_omega_hold once that hold has settled (PointingTask::nadir_held).
+  void set_rate_noise(RateNoise r) { rate_noise_ = r; }
   /// One sun-panel read now (DIAGNOSTICS sensor check); invalid when not configured.
   Stamped<drivers::SunPanelsSample> read_sun_panels(TimeUs now_us) { return sun_panels_.read(now_us); }
   /// 10 Hz, after the control period: the coil dipole it realised (m_avg_B_uAm2) into the
@@ -234,7 +247,7 @@ class EstimationTask {
 
   EstimationConfig cfg_{};
   bool configured_ = false;
-  bool nadir_ = false;
+  RateNoise rate_noise_ = RateNoise::Default;
   est::Sgp4 sgp4_{};
   est::IgrfModel<float, est::kIgrfOnboardDegree> igrf_{};
   double igrf_day_ = -1.0;                 // JD day of the last set_date

@@ -104,6 +104,8 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   tm_.law = PointLaw::None;
   tm_.pass = PassPhase::None;
   nadir_law_ = false;
+  const std::uint16_t held = hold_steps_;
+  hold_steps_ = 0;  // kept below, by a nadir step inside kHoldExitRad
   if (!active || params.point_ref != 7) slew_.valid = false;  // ref 7 starts again at each entry
   if (!active) {
     tm_.state = PointState::Inactive;
@@ -193,6 +195,9 @@ void PointingTask::step(TimeUs now_us, bool active, const modes::ConfigParams& p
   tm_.saturated_axes = out_.saturated_axes;
   tm_.state = out_.m_B.valid ? PointState::Active : PointState::NoField;
   if (out_.m_B.valid) ++tm_.active_steps;
+  if (nadir && out_.error_rad <= kHoldExitRad) {
+    hold_steps_ = static_cast<std::uint16_t>(held + ((out_.error_rad < kHoldEnterRad && held < kHoldSteps) ? 1 : 0));
+  }
 }
 
 }  // namespace adcs::fw

@@ -102,8 +102,15 @@ class PointingTask {
   const control::pointing::PointingOutput& output() const { return out_; }
   const PointingTelemetry& telemetry() const { return tm_; }
   /// The last step followed nadir with the nadir law (ref 3, or a ground-station ref between
-  /// passes): the estimator's rate process noise follows it (EstimationTask::set_nadir_pointing).
+  /// passes): the estimator's rate process noise follows it (EstimationTask::set_rate_noise).
   bool nadir_law() const { return nadir_law_; }
+  /// The nadir hold has settled: the nadir law has run since its estimated error was last above
+  /// kHoldExitRad, and the error was below kHoldEnterRad in kHoldSteps of those steps
+  /// (docs/POINTING.md "Session 12"). Any other step (not nadir, no command) starts it again.
+  bool nadir_held() const { return hold_steps_ >= kHoldSteps; }
+  static constexpr float kHoldEnterRad = 0.1396F;  //!< 8°
+  static constexpr float kHoldExitRad = 0.2618F;   //!< 15°
+  static constexpr std::uint16_t kHoldSteps = 600;  //!< 10 min at 1 Hz
 
  private:
   control::pointing::StampedReference select(std::uint8_t id, const modes::ConfigParams& p,
@@ -125,6 +132,7 @@ class PointingTask {
   control::pointing::PointingOutput out_{};
   PointingTelemetry tm_{};
   bool nadir_law_ = false;
+  std::uint16_t hold_steps_ = 0;  //!< nadir_held(): steps below kHoldEnterRad
 };
 
 }  // namespace adcs::fw

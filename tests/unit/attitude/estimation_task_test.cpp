@@ -3,13 +3,15 @@
 // malformed TLE refused; no ADC → no init (WaitingInit), never a valid output; a clock 40
 // years past the TLE epoch → NoOrbit with the reason (IGRF date) in telemetry; NaN-free output and
 // 10 Hz gyro bookkeeping when running; eclipse from the onboard model gates the Sun; the
-// nadir-pointing rate process noise (set_nadir_pointing) makes the rate follow the gyro faster.
+// nadir-pointing rate process noises (set_rate_noise) make the rate follow the gyro faster.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "estimation/time/calendar.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
+#include "tests/support/static_board_adc.hpp"
 
 namespace {
 
@@ -18,26 +20,7 @@ using namespace adcs;
 constexpr const char* kL1 = "1 32788U 08021F   09279.82913737  .00000416  00000-0  59418-4 0  4779";
 constexpr const char* kL2 = "2 32788  97.9326 342.7215 0016322  34.9001 325.3249 14.81792083 77983";
 
-class StaticAdc final : public hal::Adc {
- public:
-  Status read(std::uint8_t ch, std::uint16_t& counts) override {
-    double v = 0.0;
-    if (ch <= 2) v = 1.35;  // gyros: zero rate
-    if (ch == 0) v += gyro_x_V;
-    if (ch >= 3 && ch <= 8) {
-      const double s[3] = {0.6, 0.5, 0.62};
-      const int f = ch - 3;
-      const double c = (f % 2 == 0 ? 1.0 : -1.0) * s[f / 2];
-      v = ((c > 0.0 ? c : 0.0) * 170e-6 + 1.7e-6) * 15e3;
-    }
-    if (ch >= 21 && ch <= 26) v = 0.78;  // 28 °C
-    counts = static_cast<std::uint16_t>(v / 3.3 * 65535.0);
-    return Status::Ok;
-  }
-  std::uint8_t resolution_bits() const override { return 16; }
-  std::uint32_t reference_uV() const override { return 3300000u; }
-  double gyro_x_V = 0.0;  //!< [V] added to the x gyro's null voltage
-};
+using StaticAdc = test::StaticBoardAdc;  // gyros still, photodiodes lit, 28 °C
 
 fw::EstimationConfig config(int year, int month, int day, int hour, int minute) {
   fw::EstimationConfig c;
@@ -133,36 +116,44 @@ TEST(EstimationTask, RunsFiniteWithSensorsAndCountsGyroSamples) {
   EXPECT_GT(t.sun_measurement().value.s_B.dot(s), std::cos(0.05f));
 }
 
-// set_nadir_pointing(true): Q_ω = q_omega_nadir (1e-7 rad²/s²), so the rate estimate follows a
-// step of the gyro within a few seconds (Kalman time constant √(R_gyro / Q_ω) ≈ 3.5 s against
-// ≈ 35 s with the default 1e-9); the bias state takes part of the step in both, so after 10 s
-// the rate has followed 76 % of the step with it and 12 % without it.
+// set_rate_noise: Q_ω = q_omega_nadir (1e-7 rad²/s²) in the nadir capture, so the rate estimate
+// follows a step of the gyro within a few seconds (Kalman time constant √(R_gyro / Q_ω) ≈ 3.5 s
+// against ≈ 35 s with the default 1e-9); q_omega_hold (2e-8, ≈ 7.8 s) in between. The bias state
+// takes part of the step in all three, so after 10 s the rate has followed 76 % of the step in
+// the capture, HOLD_MEASURED in the hold and 12 % with the default.
 TEST(EstimationTask, PointingRateNoiseFollowsTheGyroFaster) {
   constexpr float kStep = 0.01f;  // [rad/s] 0.57°/s about x
-  float followed[2] = {0.0f, 0.0f};
-  for (int k = 0; k < 2; ++k) {
+  const fw::RateNoise noise[3] = {fw::RateNoise::Default, fw::RateNoise::NadirHold, fw::RateNoise::NadirCapture};
+  float followed[3] = {0.0f, 0.0f, 0.0f};
+  for (int k = 0; k < 3; ++k) {
     fw::EstimationTask t;
     StaticAdc adc;
     fw::EstimationConfig c = config(2009, 10, 6, 20, 11);
     c.trust_sigma_rad = 1.0f;
     ASSERT_EQ(t.configure(c, &adc), Status::Ok);
-    t.set_nadir_pointing(k == 1);
+    t.set_rate_noise(noise[k]);
     TimeUs now = 0;
     run_seconds(t, 60, now);
     const float w0 = t.output().value.omega_BN_B.x();
     adc.gyro_x_V = double(kStep * c.gyro.sensitivity_V_per_rad_s[0]);
     run_seconds(t, 10, now);
     followed[k] = (t.output().value.omega_BN_B.x() - w0) / kStep;
+    std::printf("rate noise %d: %.3f of the step followed\n", k, double(followed[k]));
   }
   EXPECT_LT(followed[0], 0.3f);  // measured 0.116
-  EXPECT_GT(followed[1], 0.6f);  // measured 0.763
-  EXPECT_LE(followed[1], 1.05f);
+  EXPECT_GT(followed[1], followed[0] + 0.1f);
+  EXPECT_LT(followed[1], followed[2] - 0.1f);
+  EXPECT_GT(followed[2], 0.6f);  // measured 0.763
+  EXPECT_LE(followed[2], 1.05f);
   fw::EstimationTask bad;
-  fw::EstimationConfig c = config(2009, 10, 6, 20, 11);
-  c.q_omega_nadir = -1e-7f;
-  EXPECT_EQ(bad.configure(c, nullptr), Status::InvalidArgument);
-  c.q_omega_nadir = NAN;
-  EXPECT_EQ(bad.configure(c, nullptr), Status::InvalidArgument);
+  for (const float v : {-1e-7f, float(NAN)}) {
+    fw::EstimationConfig c = config(2009, 10, 6, 20, 11);
+    c.q_omega_nadir = v;
+    EXPECT_EQ(bad.configure(c, nullptr), Status::InvalidArgument);
+    c = config(2009, 10, 6, 20, 11);
+    c.q_omega_hold = v;
+    EXPECT_EQ(bad.configure(c, nullptr), Status::InvalidArgument);
+  }
 }
 
 // The estimate is flagged valid from the first step whose 1σ is at or below trust_sigma_rad
