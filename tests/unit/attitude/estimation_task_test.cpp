@@ -120,7 +120,7 @@ TEST(EstimationTask, RunsFiniteWithSensorsAndCountsGyroSamples) {
 // follows a step of the gyro within a few seconds (Kalman time constant √(R_gyro / Q_ω) ≈ 3.5 s
 // against ≈ 35 s with the default 1e-9); q_omega_hold (2e-8, ≈ 7.8 s) in between. The bias state
 // takes part of the step in all three, so after 10 s the rate has followed 76 % of the step in
-// the capture, HOLD_MEASURED in the hold and 12 % with the default.
+// the capture, 53 % in the hold and 12 % with the default.
 TEST(EstimationTask, PointingRateNoiseFollowsTheGyroFaster) {
   constexpr float kStep = 0.01f;  // [rad/s] 0.57°/s about x
   const fw::RateNoise noise[3] = {fw::RateNoise::Default, fw::RateNoise::NadirHold, fw::RateNoise::NadirCapture};
@@ -141,7 +141,7 @@ TEST(EstimationTask, PointingRateNoiseFollowsTheGyroFaster) {
     std::printf("rate noise %d: %.3f of the step followed\n", k, double(followed[k]));
   }
   EXPECT_LT(followed[0], 0.3f);  // measured 0.116
-  EXPECT_GT(followed[1], followed[0] + 0.1f);
+  EXPECT_GT(followed[1], followed[0] + 0.1f);  // measured 0.531
   EXPECT_LT(followed[1], followed[2] - 0.1f);
   EXPECT_GT(followed[2], 0.6f);  // measured 0.763
   EXPECT_LE(followed[2], 1.05f);
