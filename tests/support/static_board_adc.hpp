@@ -1,11 +1,13 @@
 // A static stand-in for the ADCS2 board ADC (host_sim/devices/sim_board.hpp channel map):
 // gyros at their 1.35 V null voltage (plus an x offset a test can set), the six photodiodes lit
-// by a fixed Sun (sun_B, default (0.6, 0.5, 0.62)), the temperature channels at 28 °C. It lets the
-// estimation task initialise and run in a unit test without the simulator.
+// by a fixed Sun (sun_B, default (0.6, 0.5, 0.62)), the temperature channels at 28 °C; and the
+// estimation slot's 1 Hz cadence on it. They let the estimation task initialise and run in a unit
+// test without the simulator.
 #pragma once
 #include <cstdint>
 
 #include "common/core/status.hpp"
+#include "firmware/adcs2/estimation_task.hpp"
 #include "hal/adc.hpp"
 
 namespace adcs::test {
@@ -30,5 +32,16 @@ class StaticBoardAdc final : public hal::Adc {
   double gyro_x_V = 0.0;  //!< [V] added to the x gyro's null voltage
   double sun_B[3] = {0.6, 0.5, 0.62};  //!< Sun direction in B (face currents ∝ its components)
 };
+
+/// n seconds of the ADCS2 estimation slot: ten 10 Hz gyro samples, then one step with the field
+/// sample mag stamped at the step's time. now advances by n s.
+inline void run_estimation_seconds(fw::EstimationTask& t, int n, TimeUs& now, fw::DetumbleTelemetry mag) {
+  for (int s = 0; s < n; ++s) {
+    for (int i = 0; i < 10; ++i) t.sample_gyro(now + TimeUs(i) * 100000u);
+    now += 1000000u;
+    mag.b_t_us = now;
+    t.step(now, mag);
+  }
+}
 
 }  // namespace adcs::test

@@ -12,13 +12,14 @@
 #include "estimation/time/calendar.hpp"
 #include "firmware/adcs2/estimation_task.hpp"
 #include "tests/support/static_board_adc.hpp"
+#include "tests/support/tle_fixture.hpp"
 
 namespace {
 
 using namespace adcs;
 
-constexpr const char* kL1 = "1 32788U 08021F   09279.82913737  .00000416  00000-0  59418-4 0  4779";
-constexpr const char* kL2 = "2 32788  97.9326 342.7215 0016322  34.9001 325.3249 14.81792083 77983";
+constexpr const char* kL1 = test::kTleA1;  // the scenarios' AAUSAT-II elements
+constexpr const char* kL2 = test::kTleA2;
 
 using StaticAdc = test::StaticBoardAdc;  // gyros still, photodiodes lit, 28 °C
 
@@ -40,13 +41,7 @@ fw::DetumbleTelemetry mag_at(TimeUs t) {
   return m;
 }
 
-void run_seconds(fw::EstimationTask& t, int n, TimeUs& now) {
-  for (int s = 0; s < n; ++s) {
-    for (int i = 0; i < 10; ++i) t.sample_gyro(now + TimeUs(i) * 100000u);
-    now += 1000000u;
-    t.step(now, mag_at(now));
-  }
-}
+void run_seconds(fw::EstimationTask& t, int n, TimeUs& now) { test::run_estimation_seconds(t, n, now, mag_at(now)); }
 
 TEST(EstimationTask, MalformedTleIsRefused) {
   fw::EstimationTask t;

@@ -9,19 +9,16 @@
 #include "estimation/frames/orbit_frame.hpp"
 #include "firmware/adcs2/pointing_task.hpp"
 #include "tests/support/static_board_adc.hpp"
+#include "tests/support/tle_fixture.hpp"
 
 namespace {
 
 using adcs::fw::PointState;
 
-// AAUSAT-II (NORAD 32788), seed 001 §2.1.2; the epoch of host_sim/scenarios/pointing_nadir.toml.
-constexpr const char* kL1 = "1 32788U 08021F   09279.82913737  .00000416  00000-0  59418-4 0  4779";
-constexpr const char* kL2 = "2 32788  97.9326 342.7215 0016322  34.9001 325.3249 14.81792083 77983";
-
 adcs::fw::EstimationConfig est_config() {
   adcs::fw::EstimationConfig c;
-  c.tle_line1 = kL1;
-  c.tle_line2 = kL2;
+  c.tle_line1 = adcs::test::kTleA1;  // AAUSAT-II, the scenarios' orbit
+  c.tle_line2 = adcs::test::kTleA2;
   c.utc_at_t0 = adcs::est::JulianDate{2455110.5, 0.84114583};  // 2009-10-06 20:11:15 UTC
   return c;
 }
@@ -72,12 +69,7 @@ adcs::TimeUs run_trusted(adcs::fw::EstimationTask& est, adcs::test::StaticBoardA
   c.trust_sigma_rad = 1.0F;
   EXPECT_EQ(est.configure(c, &adc), adcs::Status::Ok);
   adcs::TimeUs now = 0;
-  for (int s = 0; s < 30; ++s) {
-    for (int i = 0; i < 10; ++i) est.sample_gyro(now + adcs::TimeUs(i) * 100000U);
-    now += 1000000U;
-    mag.b_t_us = now;
-    est.step(now, mag);
-  }
+  adcs::test::run_estimation_seconds(est, 30, now, mag);
   EXPECT_TRUE(est.output().valid);
   return now;
 }
