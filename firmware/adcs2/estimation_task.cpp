@@ -316,7 +316,6 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
   tm_.ukf_fault_count = e.value.fault_count;
   tm_.p_resets = e.value.p_reset_count;
   tm_.state = !ok(s) ? EstState::Degraded : (trusted_ ? EstState::Running : EstState::Converging);
-  in.dipole_B = dipole_B;  // the coils only: the sample gate looks at them
   sample_residual(in, s, fed_B);
 }
 
@@ -332,13 +331,15 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
 // attitude (the field the UKF's torque model used). m_fed × b added back: the regression sees
 // the whole residual whatever part the filter already models, so feeding the estimate back
 // does not close a loop on it. Sampled only on clean steps of a trusted filter with the gyro
-// used in both steps and without large coil dipoles.
+// used in both steps, whatever the coils drive: a gate on the coil dipole selects steps by the
+// controller's answer to the very torque sampled, which biased the estimate (docs/POINTING.md
+// "Session 13").
 void EstimationTask::sample_residual(const est::UkfInput<float>& in, Status s, const math::Vec3f& fed_B) {
   tm_.residual_flags = 0;
   if (!cfg_.residual_dipole) return;
   const auto& e = ukf_.output().value;
   const bool clean = ok(s) && out_.valid && in.gyro_fresh && (e.blocks & est::kBlockGyro) != 0 && in.dt_s > 0.5f &&
-                     in.dt_s < 2.0f && in.dipole_B.cwiseAbs().maxCoeff() <= cfg_.residual_coil_max_Am2;
+                     in.dt_s < 2.0f;
   const math::Vec3f r_gyro(e.residual[6], e.residual[7], e.residual[8]);
   if (clean && res_prev_.ok) {
     const math::Vec3f dw = res_prev_.c + r_gyro - res_prev_.r;

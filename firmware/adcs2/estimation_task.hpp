@@ -133,9 +133,6 @@ struct EstimationConfig {
   bool residual_dipole = true;
   est::ResidualDipoleConfig residual{};
   float residual_significance = 2.0f;     //!< fed only when |m̂| > this × √trace P (2σ-ish)
-  //! [A m^2] steps whose realised coil dipole exceeds this on an axis are not sampled: the
-  //! B-dot dipoles (up to 0.02 A m²) carry coil-calibration errors larger than the residual
-  float residual_coil_max_Am2 = 0.008f;
 };
 
 /// Why the estimate is (not) trusted (telemetry).

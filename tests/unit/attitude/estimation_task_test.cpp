@@ -3,10 +3,12 @@
 // malformed TLE refused; no ADC → no init (WaitingInit), never a valid output; a clock 40
 // years past the TLE epoch → NoOrbit with the reason (IGRF date) in telemetry; NaN-free output and
 // 10 Hz gyro bookkeeping when running; eclipse from the onboard model gates the Sun; the
-// nadir-pointing rate process noises (set_rate_noise) make the rate follow the gyro faster.
+// nadir-pointing rate process noises (set_rate_noise) make the rate follow the gyro faster; the
+// residual-dipole RLS samples also while the coils drive large dipoles.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "estimation/time/calendar.hpp"
@@ -192,6 +194,36 @@ TEST(EstimationTask, EclipseFromTheOnboardModelGatesTheSun) {
   EXPECT_TRUE(t.telemetry().eclipse);
   EXPECT_EQ(t.telemetry().state, fw::EstState::WaitingInit);  // Wahba needs the Sun
   EXPECT_FALSE(t.output().valid);
+}
+
+
+// The residual-dipole RLS samples every clean step of a trusted filter, also while the coils
+// drive B-dot-size dipoles (0.015 A m² per axis here). Session 13 (docs/POINTING.md) removed the
+// gate that skipped steps above 8 mA m²: it selected samples by the controller's answer to the
+// residual and left the estimate 2× less consistent over the nadir Monte Carlo.
+TEST(EstimationTask, ResidualDipoleIsSampledWhateverTheCoilsDrive) {
+  fw::EstimationTask t;
+  StaticAdc adc;
+  fw::EstimationConfig c = config(2009, 10, 6, 20, 11);
+  c.trust_sigma_rad = 1.0f;
+  ASSERT_EQ(t.configure(c, &adc), Status::Ok);
+  fw::DetumbleTelemetry coils = mag_at(0);
+  for (std::int32_t& m : coils.m_avg_B_uAm2) m = 15000;  // [µA m²] realised by the coils
+  TimeUs now = 0;
+  int sampled = 0;
+  for (int s = 0; s < 40; ++s) {
+    for (int i = 0; i < 10; ++i) {
+      t.sample_gyro(now + TimeUs(i) * 100000u);
+      t.sample_dipole(coils);
+    }
+    now += 1000000u;
+    coils.b_t_us = now;
+    t.step(now, coils);
+    if (s >= 20) sampled += (t.telemetry().residual_flags & 4u) != 0 ? 1 : 0;
+  }
+  ASSERT_TRUE(t.output().valid);
+  EXPECT_EQ(sampled, 20);  // every step of the last 20 (the 8 mA m² gate took none)
+  EXPECT_GE(t.telemetry().residual_samples, 20u);
 }
 
 }  // namespace
