@@ -3,7 +3,8 @@
 
 usage: plot_sim.py OUT_DIR
 Reads OUT_DIR/log.csv and OUT_DIR/summary.json (columns: docs/SCENARIOS.md), writes
-rates.png, attitude.png, mode.png, power.png and report.md into OUT_DIR.
+rates.png, attitude.png, mode.png, power.png (and pointing.png for a run that points) and
+report.md into OUT_DIR.
 Needs Debian's python3-matplotlib and python3-numpy (run with /usr/bin/python3).
 """
 import csv
@@ -59,11 +60,10 @@ def plot_rates(c, t, xl, out):
 def plot_attitude(c, t, xl, out):
     """Attitude error if a firmware estimate is logged, else angle between body z and b."""
     fig, ax = plt.subplots(figsize=(9, 4))
-    if "q_est_w" in c:
-        dot = np.abs(c["q_BN_w"] * c["q_est_w"] + c["q_BN_x"] * c["q_est_x"]
-                     + c["q_BN_y"] * c["q_est_y"] + c["q_BN_z"] * c["q_est_z"])
-        ax.plot(t, np.degrees(2 * np.arccos(np.clip(dot, 0, 1))), lw=0.8)
+    if np.isfinite(c.get("est_error_deg", np.array([np.nan]))).any():
+        ax.plot(t, c["est_error_deg"], lw=0.8)
         ax.set_ylabel("attitude estimation error [deg]")
+        ax.set_title("ADCS2 estimate against the truth (gaps: no valid estimate)")
     else:
         b = np.vstack([c["b_B_x_nT"], c["b_B_y_nT"], c["b_B_z_nT"]])
         nb = np.linalg.norm(b, axis=0)
@@ -77,6 +77,28 @@ def plot_attitude(c, t, xl, out):
     ax.set_xlabel(xl)
     ax.grid(alpha=0.3)
     save(fig, out, "attitude.png")
+
+
+def has_pointing(c):
+    return np.isfinite(c.get("point_error_deg", np.array([np.nan]))).any()
+
+
+def plot_pointing(c, t, xl, out):
+    """Pointing error (truth against the reference) with the §6.6.1 requirement lines."""
+    fig, ax = plt.subplots(figsize=(9, 4))
+    ax.plot(t, c["point_error_deg"], lw=0.8, label="pointing error (truth vs reference)")
+    if "est_error_deg" in c:
+        ax.plot(t, c["est_error_deg"], lw=0.6, alpha=0.7, label="knowledge error (estimate vs truth)")
+    ax.axhline(10.0, color="tab:red", ls="--", lw=0.9, label="requirement sunlit 10°")
+    ax.axhline(15.0, color="tab:purple", ls=":", lw=0.9, label="requirement eclipse 15°")
+    top = 40.0
+    ax.fill_between(t, 0, top, where=c["illumination"] < 0.5, color="0.85", step="post", label="eclipse")
+    ax.set_ylim(0, top)
+    ax.set_xlabel(xl)
+    ax.set_ylabel("angle [deg]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    save(fig, out, "pointing.png")
 
 
 def plot_mode(c, t, xl, out):
@@ -119,7 +141,7 @@ def fmt(v):
     return str(v)
 
 
-def write_report(s, out):
+def write_report(s, out, pointing):
     run = s.get("run", {})
     lines = ["# Simulation report: %s" % run.get("scenario", "?"), "",
              "Scenario `%s`, seed %s, boards %s." % (run.get("file", "?"), run.get("seed", "?"),
@@ -132,8 +154,10 @@ def write_report(s, out):
         lines += ["", "Dispersed values: " + ", ".join("`%s = %s`" % kv for kv in run["dispersed"].items())]
     lines += ["", "## Body rates", "", "![rates](rates.png)", "",
               "## Attitude", "", "![attitude](attitude.png)", "",
-              "## Mode timeline", "", "![mode](mode.png)", "",
-              "## Power", "", "![power](power.png)", "",
+              "## Mode timeline", "", "![mode](mode.png)", ""]
+    if pointing:
+        lines += ["## Pointing", "", "![pointing](pointing.png)", ""]
+    lines += ["## Power", "", "![power](power.png)", "",
               "Data: `log.csv` (columns in docs/SCENARIOS.md), `summary.json`.", ""]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines))
@@ -151,7 +175,10 @@ def main():
     plot_attitude(c, t, xl, out)
     plot_mode(c, t, xl, out)
     plot_power(c, t, xl, out)
-    write_report(s, out)
+    pointing = has_pointing(c)
+    if pointing:
+        plot_pointing(c, t, xl, out)
+    write_report(s, out, pointing)
     print("report: %s" % os.path.join(out, "report.md"))
 
 

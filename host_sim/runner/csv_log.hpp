@@ -3,12 +3,15 @@
 // the values (bit-identical runs give byte-identical logs).
 #pragma once
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "common/math/quaternion.hpp"
 #include "common/math/types.hpp"
 
 namespace adcs::sim {
+
+inline constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 struct LogRow {
   double t_s = 0.0;
@@ -30,6 +33,10 @@ struct LogRow {
   math::Vec3d fw_b_B_nT = math::Vec3d::Zero();   //!< [nT] voted magnetometer field
   math::Vec3d fw_m_B_Am2 = math::Vec3d::Zero();  //!< [A m^2] commanded dipole (B-dot output)
   int fw_detumbled = 0;                          //!< detumble-done flag
+  // ADCS2 estimate and pointing (the first board that has an estimator; NaN where there is none)
+  math::Quatd est_q_BN{kNan, kNan, kNan, kNan};  //!< valid estimate, propagated to t_s
+  double est_error_deg = kNan;                   //!< [deg] angle(estimate, truth)
+  double point_error_deg = kNan;                 //!< [deg] angle(truth, reference) in POINTING
 };
 
 class CsvLog {

@@ -187,6 +187,25 @@ void firmware_columns(const FirmwareNode& n, LogRow& row) {
   row.mode = n.mode();
 }
 
+/// The estimate of the first board with an estimator, propagated to the row's time, its error
+/// to the truth, and (in POINTING with a reference) the truth's error to the reference.
+void estimate_columns(FirmwareNode& n, LogRow& row) {
+  const fw::EstimationTask* e = n.estimation();
+  if (e != nullptr && e->output().valid) {
+    const auto& o = e->output();
+    const double lag = row.t_s - static_cast<double>(o.t_us) * 1e-6;
+    row.est_q_BN = math::propagate(o.value.q_BN.cast<double>(), o.value.omega_BN_B.cast<double>(), lag);
+    row.est_error_deg = kDeg * math::angle_between(row.est_q_BN, row.q_BN);
+  }
+  const fw::PointingTask* p = n.pointing();
+  if (p == nullptr || std::strcmp(n.mode(), "pointing") != 0) return;
+  const auto& ref = p->reference();
+  if (!ref.valid || p->telemetry().state == fw::PointState::NoReference) return;
+  const double lag = row.t_s - static_cast<double>(ref.t_us) * 1e-6;
+  const math::Quatd q_RN = math::propagate(ref.value.q_RN.cast<double>(), ref.value.omega_RN_R.cast<double>(), lag);
+  row.point_error_deg = kDeg * math::angle_between(row.q_BN, q_RN);
+}
+
 /// The boards on the CAN bus of RunOptions::bus (nullptr: no bus), with the key files.
 std::unique_ptr<SimBus> open_bus(const RunOptions& opt, std::vector<std::unique_ptr<FirmwareNode>>& nodes,
                                  const Scenario& sc) {
@@ -304,6 +323,11 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
       row.coil_power_mW = p_avg * 1e3;
       row.board_power_mW = board_mW;
       if (!nodes.empty()) firmware_columns(*nodes.front(), row);
+      for (auto& n : nodes)
+        if (n->estimation() != nullptr) {
+          estimate_columns(*n, row);
+          break;
+        }
       log->write(row);
     }
     tot.e_board += board_mW * 1e-3 * dt;

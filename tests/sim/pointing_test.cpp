@@ -5,10 +5,15 @@
 // The goals and requirements are reported with report() (PASS/FAIL honestly); what is
 // met is asserted, what is not is held by regression bounds (docs/POINTING.md "Firmware").
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -118,6 +123,61 @@ TEST(SimPointing, NadirHoldFromTheReference) {
     EXPECT_LE(h2, 10.0);  // 7.41 measured (session 7: 7.56; session 6: 7.88; PD: 13.77; session 3: 153)
   }
   EXPECT_LE(num(j["pointing_knowledge_error_deg"]["p95"]), 12.0);  // the estimator keeps up (6000 s run: 6.2; the first 100 s ~11)
+}
+
+// log.csv carries the ADCS2 estimate and the pointing error (docs/SCENARIOS.md "Outputs"; the
+// plot pointing.png of scripts/plot_sim.py reads them): nan before the first valid estimate and
+// outside POINTING; est_error_deg is the angle between the logged q_est and q_BN, and
+// point_error_deg agrees with the pointing metrics' samples (10 Hz; the log keeps one in ten).
+TEST(SimPointing, LogCarriesTheEstimateAndThePointingError) {
+  adcs::sim::LoadOptions lo;
+  lo.overrides = {"initial.q_BN=[0.209321, -0.130809, -0.963882, -0.100026]",
+                  "initial.omega_BN_B_deg_s=[0.0, -0.06199, 0.0]", "sim.duration_s=120.0"};
+  adcs::sim::Scenario sc = adcs::sim::load_scenario(kScen + "pointing_nadir.toml", lo);
+  sc.commands.at(0).t_s = 3.0;
+  sc.trust_sigma_deg = 180.0;
+  adcs::sim::RunOptions o;
+  o.progress = false;
+  o.out_dir = testing::TempDir() + "pointing_log_" + std::to_string(::getpid());
+  std::filesystem::create_directories(o.out_dir);
+  const Json j = adcs::sim::run_simulation(sc, o);
+  std::ifstream f(o.out_dir + "/log.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(f, line));
+  const std::string tail = "q_est_w,q_est_x,q_est_y,q_est_z,est_error_deg,point_error_deg";
+  ASSERT_EQ(line.substr(line.size() - tail.size()), tail);
+  int rows = 0, estimated = 0, pointed = 0;
+  double point_max = 0.0;
+  while (std::getline(f, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
+    ASSERT_EQ(v.size(), 46u) << line;
+    ++rows;
+    const double t = v[0], pe = v[45];
+    const adcs::math::Quatd q(v[1], v[2], v[3], v[4]), qe(v[40], v[41], v[42], v[43]);
+    if (std::isfinite(v[44])) {
+      ++estimated;
+      EXPECT_NEAR(qe.w * qe.w + qe.x * qe.x + qe.y * qe.y + qe.z * qe.z, 1.0, 1e-6);
+      EXPECT_NEAR(v[44], adcs::math::angle_between(qe, q) * 180.0 / M_PI, 1e-5) << "t " << t;
+    }
+    if (t < 3.0) {
+      EXPECT_TRUE(std::isnan(pe)) << "t " << t << ": before the POINTING command";
+    }
+    if (std::isfinite(pe)) {
+      ++pointed;
+      point_max = std::max(point_max, pe);
+    }
+  }
+  EXPECT_EQ(rows, 120);
+  EXPECT_GE(estimated, 115);  // valid from 2.1 s on (trust gate off)
+  EXPECT_GE(pointed, 100);    // POINTING from 13 s (the command at 3 s; measured 107 rows)
+  const double metric_max = num(j["pointing_error_by_ref_deg"]["3"]["max"]);
+  std::printf("log: %d rows, %d estimated, %d pointing, max %.3f deg (metrics %.3f)\n", rows, estimated, pointed,
+              point_max, metric_max);
+  EXPECT_LE(point_max, metric_max + 0.05);
+  EXPECT_GE(point_max, metric_max - 0.5);
+  std::filesystem::remove_all(o.out_dir);
 }
 
 TEST(SimPointing, GroundStationPassAalborg) {
