@@ -10,6 +10,7 @@ LqrConfig LqrConfig::designed() {
   // the estimator in the loop (session 5's truth-state choice was q_omega 1e4, r_m 1e5).
   c.q_theta = 5.0F;  // session 8, with the waypoint capture (was 1)
   c.q_omega = 3.0e5F;
+  c.q_omega_roll_yaw_factor = 3.0F;  // session 13: 148 of 150 runs meet (seeds 11, 99, 7), 143 with 1
   c.r_m = 3.0e4F;
   c.handover_rad = 0.70F;  // 40°: estimator-in-the-loop pointing_nadir (docs/POINTING.md "Session 6")
   c.waypoint_step_rad = 0.349F;        // 20° per table (docs/POINTING.md "Session 8")

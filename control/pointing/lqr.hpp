@@ -96,8 +96,11 @@ inline constexpr int kLqrGainSlots = 32;   //!< gains kept from one sweep (32 ×
 inline constexpr int kLqrMaxHorizon = 720;  //!< bound of the backward sweep [steps]
 
 struct LqrConfig {
-  float q_theta = 0.0F;    //!< [1/rad²] weight on δθ (Q = diag(q_θ I, q_ω I))
-  float q_omega = 0.0F;    //!< [s²/rad²] weight on δω
+  float q_theta = 0.0F;    //!< [1/rad²] weight on δθ (Q = diag(q_θ I, q_ω diag(f, 1, f)))
+  float q_omega = 0.0F;    //!< [s²/rad²] weight on δω about the pitch axis y_W (orbit normal)
+  //! [-] f: the roll (x_W) and yaw (z_W) rate weights are f q_ω. Roll and yaw are the axes the
+  //! capture leaves swinging (docs/POINTING.md "Session 13")
+  float q_omega_roll_yaw_factor = 1.0F;
   float r_m = 1.0F;        //!< [1/(A m²)²] weight on the dipole (R = r I)
   float step_s = 10.0F;    //!< [s] grid of the sweep and the gain table
   int horizon_steps = 300; //!< sweep length (≤ kLqrMaxHorizon); 300 × 10 s ≈ half an orbit
@@ -139,7 +142,8 @@ template <class FieldFn>
                                LqrGainTable& table, const Quatf& q_WO = Quatf{}) {
   table.valid = false;
   table.count = 0;
-  if (!(lc.q_theta > 0.0F && lc.q_omega >= 0.0F && lc.r_m > 0.0F && lc.step_s > 0.0F && lc.n_rad_s > 0.0F) ||
+  if (!(lc.q_theta > 0.0F && lc.q_omega >= 0.0F && lc.q_omega_roll_yaw_factor > 0.0F &&
+        lc.q_omega_roll_yaw_factor < 1e6F && lc.r_m > 0.0F && lc.step_s > 0.0F && lc.n_rad_s > 0.0F) ||
       lc.horizon_steps < 1 || lc.horizon_steps > kLqrMaxHorizon || !((inertia_B.array() > 0.0F).all())) {
     return Status::InvalidArgument;
   }
@@ -148,7 +152,8 @@ template <class FieldFn>
   Mat6<float> phi, psi;
   lqr_discretise<float>(A, lc.step_s, phi, psi);
   Mat6<float> Q = Mat6<float>::Zero();
-  Q.diagonal() << lc.q_theta, lc.q_theta, lc.q_theta, lc.q_omega, lc.q_omega, lc.q_omega;
+  const float q_ry = lc.q_omega * lc.q_omega_roll_yaw_factor;
+  Q.diagonal() << lc.q_theta, lc.q_theta, lc.q_theta, q_ry, lc.q_omega, q_ry;
   const math::Mat3<float> R = math::Mat3<float>::Identity() * lc.r_m;
   Mat6<float> P = Q;
   const int slots = lc.horizon_steps < kLqrGainSlots ? lc.horizon_steps : kLqrGainSlots;

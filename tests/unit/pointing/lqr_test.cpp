@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -185,6 +186,9 @@ TEST(PointingLqr, ConstantFieldSweepConvergesToTheDare) {
   Q.diagonal() << 1, 1, 1, 1e4, 1e4, 1e4;
   Q *= double(lc.q_theta);
   Q.diagonal().tail<3>() *= double(lc.q_omega) / 1e4 / double(lc.q_theta);
+  EXPECT_EQ(lc.q_omega_roll_yaw_factor, 3.0F);  // the preset (docs/POINTING.md "Session 13")
+  Q(3, 3) *= 3.0;  // roll and yaw rate weights, written out: the sweep must use them
+  Q(5, 5) *= 3.0;
   const Mat3d R = Mat3d::Identity() * double(lc.r_m);
   Mat6d P = Q;
   Mat36<double> K;
@@ -227,6 +231,11 @@ TEST(PointingLqr, GainTableLookupAndInvalidInput) {
   lc.horizon_steps = kLqrMaxHorizon + 1;
   EXPECT_EQ(lqr_sweep(lc, Vec3f(0.0022F, 0.0022F, 0.0017F), 0, field, table), Status::InvalidArgument);
   EXPECT_FALSE(table.valid);
+  for (const float f : {0.0F, -1.0F, float(NAN), float(INFINITY)}) {
+    LqrConfig bad = LqrConfig::designed();
+    bad.q_omega_roll_yaw_factor = f;
+    EXPECT_EQ(lqr_sweep(bad, Vec3f(0.0022F, 0.0022F, 0.0017F), 0, field, table), Status::InvalidArgument) << f;
+  }
 }
 
 // Truth-state harness (pointing_sim.hpp): the LQR (PD above the 40° handover) against the PD
