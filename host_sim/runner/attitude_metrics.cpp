@@ -7,6 +7,7 @@
 
 #include "estimation/time/leap_seconds.hpp"
 #include "host_sim/devices/sim_board.hpp"
+#include "host_sim/runner/firmware_attitude.hpp"
 
 namespace adcs::sim {
 namespace {
@@ -106,8 +107,7 @@ void AttitudeMetrics::update(double t, const math::Quatd& q_BN, const math::Vec3
   ++valid_;
   if (!any_valid_) first_valid_t_ = t;
   any_valid_ = true;
-  const double lag = t - static_cast<double>(o.t_us) * 1e-6;  // ≤ 0.1 s
-  const math::Quatd q_est = math::propagate(o.value.q_BN.cast<double>(), o.value.omega_BN_B.cast<double>(), lag);
+  const math::Quatd q_est = estimate_at(est, t);  // lag ≤ 0.1 s
   Sample s;
   s.t = t;
   s.ang_deg = kDeg * math::angle_between(q_est, q_BN);

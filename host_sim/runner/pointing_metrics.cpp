@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "host_sim/runner/firmware_attitude.hpp"
+
 namespace adcs::sim {
 namespace {
 
@@ -58,13 +60,12 @@ void PointingMetrics::update(double t, double dt, const math::Quatd& q_BN, const
   const auto st = static_cast<std::size_t>(tm.state);
   if (st < 6) ++states_[st];
   if (tm.point_ref == 1 || tm.point_ref == 2) max_el_deg_ = std::fmax(max_el_deg_, kDeg * tm.elevation_rad);
-  const auto& ref = task->reference();
-  if (!ref.valid || task->telemetry().state == fw::PointState::NoReference) {
+  math::Quatd q_RN;
+  if (!reference_at(*task, t, q_RN)) {
     below_since_ = -1.0;
     return;
   }
-  const double lag = t - static_cast<double>(ref.t_us) * 1e-6;
-  const math::Quatd q_RN = math::propagate(ref.value.q_RN.cast<double>(), ref.value.omega_RN_R.cast<double>(), lag);
+  const auto& ref = task->reference();
   const math::Quatd q_BR = math::attitude_error(q_BN, q_RN);
   Sample s;
   s.t = t;
@@ -75,9 +76,7 @@ void PointingMetrics::update(double t, double dt, const math::Quatd& q_BN, const
   s.ref_id = task->telemetry().point_ref;
   if (ref_valid_t_ < 0.0) ref_valid_t_ = t;
   if (est != nullptr && est->output().valid) {
-    const auto& o = est->output();
-    const double el = t - static_cast<double>(o.t_us) * 1e-6;
-    const math::Quatd q_est = math::propagate(o.value.q_BN.cast<double>(), o.value.omega_BN_B.cast<double>(), el);
+    const math::Quatd q_est = estimate_at(*est, t);
     s.know_deg = kDeg * math::angle_between(q_est, q_BN);
     s.ctrl_deg = kDeg * math::angle_between(q_est, q_RN);
   }

@@ -23,6 +23,7 @@
 #include "host_sim/runner/command_schedule.hpp"
 #include "host_sim/runner/detumble_metrics.hpp"
 #include "host_sim/runner/fault_injector.hpp"
+#include "host_sim/runner/firmware_attitude.hpp"
 #include "host_sim/runner/firmware_node.hpp"
 #include "host_sim/runner/mode_metrics.hpp"
 #include "host_sim/runner/pointing_metrics.hpp"
@@ -189,20 +190,14 @@ void firmware_columns(const FirmwareNode& n, LogRow& row) {
 
 /// The estimate of the first board with an estimator, propagated to the row's time, its error
 /// to the truth, and (in POINTING with a reference) the truth's error to the reference.
-void estimate_columns(FirmwareNode& n, LogRow& row) {
-  const fw::EstimationTask* e = n.estimation();
-  if (e != nullptr && e->output().valid) {
-    const auto& o = e->output();
-    const double lag = row.t_s - static_cast<double>(o.t_us) * 1e-6;
-    row.est_q_BN = math::propagate(o.value.q_BN.cast<double>(), o.value.omega_BN_B.cast<double>(), lag);
+void estimate_columns(FirmwareNode& n, const fw::EstimationTask& e, LogRow& row) {
+  if (e.output().valid) {
+    row.est_q_BN = estimate_at(e, row.t_s);
     row.est_error_deg = kDeg * math::angle_between(row.est_q_BN, row.q_BN);
   }
   const fw::PointingTask* p = n.pointing();
-  if (p == nullptr || std::strcmp(n.mode(), "pointing") != 0) return;
-  const auto& ref = p->reference();
-  if (!ref.valid || p->telemetry().state == fw::PointState::NoReference) return;
-  const double lag = row.t_s - static_cast<double>(ref.t_us) * 1e-6;
-  const math::Quatd q_RN = math::propagate(ref.value.q_RN.cast<double>(), ref.value.omega_RN_R.cast<double>(), lag);
+  math::Quatd q_RN;
+  if (p == nullptr || std::strcmp(n.mode(), "pointing") != 0 || !reference_at(*p, row.t_s, q_RN)) return;
   row.point_error_deg = kDeg * math::angle_between(row.q_BN, q_RN);
 }
 
@@ -310,8 +305,12 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
     detumble.update(t, dt, omega0, b0_B, p_avg,
                     nodes.empty() || std::strcmp(nodes.front()->mode(), "detumble") == 0);
     if (!nodes.empty() && !nodes.front()->telemetry().detumbled) tot.fw_settled_s = t + dt;
+    FirmwareNode* est_node = nullptr;  // the first board with an estimator: metrics and log
+    const fw::EstimationTask* est_task = nullptr;
     for (auto& n : nodes)
       if (const fw::EstimationTask* e = n->estimation()) {
+        est_node = n.get();
+        est_task = e;
         attitude.update(t + dt, x.q_BN, x.omega_BN_B, math::rotate(x.q_BN, es.env.sun_N), es.env.illumination, *e);
         pointing.update(t + dt, dt, x.q_BN, x.omega_BN_B, es.env.illumination, p_avg,
                         std::strcmp(n->mode(), "pointing") == 0, n->pointing(), e);
@@ -323,11 +322,7 @@ nlohmann::ordered_json run_simulation(const Scenario& sc, const RunOptions& opt)
       row.coil_power_mW = p_avg * 1e3;
       row.board_power_mW = board_mW;
       if (!nodes.empty()) firmware_columns(*nodes.front(), row);
-      for (auto& n : nodes)
-        if (n->estimation() != nullptr) {
-          estimate_columns(*n, row);
-          break;
-        }
+      if (est_node != nullptr) estimate_columns(*est_node, *est_task, row);
       log->write(row);
     }
     tot.e_board += board_mW * 1e-3 * dt;

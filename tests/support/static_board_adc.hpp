@@ -34,10 +34,15 @@ class StaticBoardAdc final : public hal::Adc {
 };
 
 /// n seconds of the ADCS2 estimation slot: ten 10 Hz gyro samples, then one step with the field
-/// sample mag stamped at the step's time. now advances by n s.
-inline void run_estimation_seconds(fw::EstimationTask& t, int n, TimeUs& now, fw::DetumbleTelemetry mag) {
+/// sample mag stamped at the step's time. coils: each 10 Hz sample also hands mag's realised
+/// dipole (m_avg_B_uAm2) to sample_dipole, as the control slot does. now advances by n s.
+inline void run_estimation_seconds(fw::EstimationTask& t, int n, TimeUs& now, fw::DetumbleTelemetry mag,
+                                   bool coils = false) {
   for (int s = 0; s < n; ++s) {
-    for (int i = 0; i < 10; ++i) t.sample_gyro(now + TimeUs(i) * 100000u);
+    for (int i = 0; i < 10; ++i) {
+      t.sample_gyro(now + TimeUs(i) * 100000u);
+      if (coils) t.sample_dipole(mag);
+    }
     now += 1000000u;
     mag.b_t_us = now;
     t.step(now, mag);

@@ -196,7 +196,6 @@ TEST(EstimationTask, EclipseFromTheOnboardModelGatesTheSun) {
   EXPECT_FALSE(t.output().valid);
 }
 
-
 // The residual-dipole RLS samples every clean step of a trusted filter, also while the coils
 // drive B-dot-size dipoles (0.015 A m² per axis here). Session 13 (docs/POINTING.md) removed the
 // gate that skipped steps above 8 mA m²: it selected samples by the controller's answer to the
@@ -210,16 +209,11 @@ TEST(EstimationTask, ResidualDipoleIsSampledWhateverTheCoilsDrive) {
   fw::DetumbleTelemetry coils = mag_at(0);
   for (std::int32_t& m : coils.m_avg_B_uAm2) m = 15000;  // [µA m²] realised by the coils
   TimeUs now = 0;
+  test::run_estimation_seconds(t, 20, now, coils, true);
   int sampled = 0;
-  for (int s = 0; s < 40; ++s) {
-    for (int i = 0; i < 10; ++i) {
-      t.sample_gyro(now + TimeUs(i) * 100000u);
-      t.sample_dipole(coils);
-    }
-    now += 1000000u;
-    coils.b_t_us = now;
-    t.step(now, coils);
-    if (s >= 20) sampled += (t.telemetry().residual_flags & 4u) != 0 ? 1 : 0;
+  for (int s = 0; s < 20; ++s) {
+    test::run_estimation_seconds(t, 1, now, coils, true);
+    sampled += (t.telemetry().residual_flags & 4u) != 0 ? 1 : 0;
   }
   ASSERT_TRUE(t.output().valid);
   EXPECT_EQ(sampled, 20);  // every step of the last 20 (the 8 mA m² gate took none)
