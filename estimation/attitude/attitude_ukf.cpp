@@ -44,6 +44,10 @@ template <class T>
 Vec3<T> to_sbrf(const UkfConfig<T>& c, const Vec3<T>& v_C) {
   return c.use_crf ? math::rotate(math::inverse(c.q_CB), v_C) : v_C;
 }
+template <class T>
+Quat<T> to_sbrf(const UkfConfig<T>& c, const Quat<T>& q_CN) {
+  return c.use_crf ? math::normalized(math::compose(math::inverse(c.q_CB), q_CN)) : q_CN;
+}
 
 }  // namespace
 
@@ -348,9 +352,10 @@ Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
   const bool gyro_prop = cfg_.gyro_propagation && in.gyro_fresh && finite(in.omega_meas_B);
   const Vec3<T> gyro_C = gyro_prop ? to_crf(cfg_, in.omega_meas_B) : Vec3<T>(Vec3<T>::Zero());
   (void)predict(torque, dipole, field_N_T, gyro_prop ? &gyro_C : nullptr, dt);
-  // A-priori rate: the sigma mean plus the error-state mean (update() adds dx_mean_ too; with
+  // A-priori state: the sigma mean plus the error-state mean (update() adds dx_mean_ too; with
   // the small α the weighted sum alone loses the rate to float cancellation).
   out_.value.omega_prior_BN_B = to_sbrf(cfg_, Vec3<T>(w_ + dx_mean_.template segment<3>(3)));
+  out_.value.q_prior_BN = to_sbrf(cfg_, Quat<T>(math::normalized(math::compose(expand<T>(dx_mean_.template head<3>()), q_))));
   update(in, !gyro_prop);
   const bool ok_state = std::isfinite(q_.norm()) && finite(w_) && finite(bm_) && finite(bg_) &&
                         P_.allFinite() && std::isfinite(w_.norm());
@@ -375,7 +380,7 @@ Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
 template <class T, bool kBias>
 void AttitudeUkf<T, kBias>::publish(TimeUs t_us) {
   Estimate& o = out_.value;
-  o.q_BN = cfg_.use_crf ? math::normalized(math::compose(math::inverse(cfg_.q_CB), q_)) : q_;  // step 2.14
+  o.q_BN = to_sbrf(cfg_, q_);  // step 2.14
   o.omega_BN_B = to_sbrf(cfg_, w_);
   o.mag_bias_B_nT = to_sbrf(cfg_, Vec3<T>(T(1000) * bm_));
   o.gyro_bias_B = to_sbrf(cfg_, bg_);

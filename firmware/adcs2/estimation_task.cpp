@@ -327,10 +327,13 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
 // alone lags the torque by the rate loop's ≈ 100 s time constant (√(q_ω/R_gyro) ≈ 0.01 per
 // step), which shrinks the estimate when the field turns faster than that in B (a tumble);
 // the residual difference r_k − r_{k−1} restores it, and its noise is differenced (a regressor
-// that turns slowly cancels it in the sums). b is the onboard field rotated by the posterior
-// attitude (the field the UKF's torque model used). m_fed × b added back: the regression sees
-// the whole residual whatever part the filter already models, so feeding the estimate back
-// does not close a loop on it. Sampled only on clean steps of a trusted filter with the gyro
+// that turns slowly cancels it in the sums). b is the onboard field rotated by the a-priori
+// attitude of step k−1: the posterior carries that step's gyro noise (through the attitude-rate
+// gain), which also enters the sample through −r_{k−1} scaled by J/Δt, and a regressor whose
+// noise correlates with the sample's biases least squares (errors in variables: a common
+// (5, 8, 55) µA m² over the nadir Monte Carlo, ∝ σ_gyro², docs/POINTING.md "Session 14").
+// m_fed × b added back: the regression sees the whole residual whatever part the filter
+// already models, so feeding the estimate back does not close a loop on it. Sampled only on clean steps of a trusted filter with the gyro
 // used in both steps, whatever the coils drive: a gate on the coil dipole selects steps by the
 // controller's answer to the very torque sampled, which biased the estimate (docs/POINTING.md
 // "Session 13").
@@ -351,7 +354,7 @@ void EstimationTask::sample_residual(const est::UkfInput<float>& in, Status s, c
   res_prev_.c = e.omega_BN_B - e.omega_prior_BN_B;
   res_prev_.r = r_gyro;
   res_prev_.fed_B = fed_B;
-  res_prev_.b_uT = math::rotate(e.q_BN, b_N_nT_) * 1e-3f;
+  res_prev_.b_uT = math::rotate(e.q_prior_BN, b_N_nT_) * 1e-3f;
   const est::ResidualDipoleEstimate& r = res_rls_.estimate();
   // Fed only when significant (|m̂| > residual_significance · √trace P): a dipole the RLS
   // cannot tell from zero would add its estimation error (≈ 2e-5 A m²) as a torque bias.

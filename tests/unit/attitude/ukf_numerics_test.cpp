@@ -1,9 +1,11 @@
 // UKF numerics: the unscented transform of the error state against the linear covariance
 // propagation, the gyro-only update against the scalar Kalman formula, NaN/missing inputs,
-// Cholesky-failure recovery, bias memory across off/on, CRF rotation, initialisation.
+// Cholesky-failure recovery, bias memory across off/on, CRF rotation, initialisation, the
+// a-priori attitude free of the step's gyro sample.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "estimation/attitude/attitude_ukf.hpp"
@@ -281,4 +283,36 @@ TEST(UkfNumerics, PerStepSunVarianceReplacesTheConfiguredR) {
   EXPECT_NEAR(d.output().value.innovation_var(1), a.output().value.innovation_var(1), 1e-15);
   EXPECT_NEAR(e.output().value.innovation_var(1), a.output().value.innovation_var(1), 1e-15);
   EXPECT_EQ(e.output().value.faults, 0);
+}
+
+TEST(UkfNumerics, PriorAttitudeIsFreeOfTheStepsGyro) {
+  // q_prior_BN is the attitude propagated from the last posterior (step 1.5): two filters in the
+  // same state that see different gyro samples have the same prior but different posteriors
+  // (the gyro moves q through the attitude-rate covariance, ½ dt P_ωω after the predict). The
+  // residual-dipole regressor relies on this (firmware/adcs2/estimation_task.cpp). With a CRF
+  // rotation, so the prior comes out in SBRF like q_BN; reference: q0 turned by ω0 dt (the
+  // Euler dynamics and the sigma-point mean move it by 1.3e-5 rad; the gyro step by 5e-3).
+  UkfConfig<double> c;
+  c.use_crf = true;
+  c.q_CB = from_euler123(Vec3d(0.1, -0.2, 0.3));
+  const Quatd q0 = from_euler123(Vec3d(1.0, 0.5, -2.0));
+  const Vec3d w0(0.01, -0.02, 0.005);
+  est::AttitudeUkf12d::Estimate out[2];
+  for (int k = 0; k < 2; ++k) {
+    auto f = make<est::AttitudeUkf12d>(c);
+    ASSERT_EQ(f.init(q0, w0, 0), Status::Ok);
+    UkfInput<double> in;
+    in.dt_s = 1.0;
+    in.gyro_fresh = true;
+    in.omega_meas_B = w0 + Vec3d(k == 0 ? 0.0 : 0.01, 0.0, 0.0);
+    ASSERT_EQ(f.step(in), Status::Ok);
+    out[k] = f.output().value;
+  }
+  const Quatd q_ref = normalized(compose(from_rotation_vector(Vec3d(w0 * 1.0)), q0));
+  std::printf("prior vs q0 turned by w0 dt: %.3g rad; prior 0 vs 1: %.3g rad; posterior 0 vs 1: %.3g rad\n",
+              angle_between(out[0].q_prior_BN, q_ref), angle_between(out[0].q_prior_BN, out[1].q_prior_BN),
+              angle_between(out[0].q_BN, out[1].q_BN));
+  EXPECT_LT(angle_between(out[0].q_prior_BN, q_ref), 1e-4);
+  EXPECT_LT(angle_between(out[0].q_prior_BN, out[1].q_prior_BN), 1e-12);
+  EXPECT_GT(angle_between(out[0].q_BN, out[1].q_BN), 1e-3);
 }
