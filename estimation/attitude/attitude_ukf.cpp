@@ -355,7 +355,7 @@ Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
   // A-priori state: the sigma mean plus the error-state mean (update() adds dx_mean_ too; with
   // the small α the weighted sum alone loses the rate to float cancellation).
   out_.value.omega_prior_BN_B = to_sbrf(cfg_, Vec3<T>(w_ + dx_mean_.template segment<3>(3)));
-  out_.value.q_prior_BN = to_sbrf(cfg_, Quat<T>(math::normalized(math::compose(expand<T>(dx_mean_.template head<3>()), q_))));
+  out_.value.q_prior_BN = to_sbrf(cfg_, math::normalized(math::compose(expand<T>(dx_mean_.template head<3>()), q_)));
   update(in, !gyro_prop);
   const bool ok_state = std::isfinite(q_.norm()) && finite(w_) && finite(bm_) && finite(bg_) &&
                         P_.allFinite() && std::isfinite(w_.norm());

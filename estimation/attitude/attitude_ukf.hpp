@@ -123,8 +123,9 @@ struct UkfEstimate {
   //! [rad/s] a-priori rate of the last step (step 1.5, before the update): J (ω − ω⁻)/dt is
   //! the torque the dynamics model missed (est::ResidualDipoleRls)
   math::Vec3<T> omega_prior_BN_B = math::Vec3<T>::Zero();
-  //! a-priori attitude of the last step: propagated from the previous posterior, so free of
-  //! this step's measurement noise (the residual-dipole regressor, est::ResidualDipoleRls)
+  //! a-priori attitude of the last step (step 1.5): propagated from the previous posterior by
+  //! the dynamics, so free of this step's measurements (with gyro_propagation the step's gyro
+  //! drives it); the residual-dipole regressor (firmware/adcs2/estimation_task.cpp)
   math::Quat<T> q_prior_BN;
   math::Vec3<T> mag_bias_B_nT = math::Vec3<T>::Zero();  //!< [nT] zero without bias states
   math::Vec3<T> gyro_bias_B = math::Vec3<T>::Zero();    //!< [rad/s]

@@ -331,12 +331,12 @@ void EstimationTask::step(TimeUs now_us, const DetumbleTelemetry& mag) {
 // attitude of step k−1: the posterior carries that step's gyro noise (through the attitude-rate
 // gain), which also enters the sample through −r_{k−1} scaled by J/Δt, and a regressor whose
 // noise correlates with the sample's biases least squares (errors in variables: a common
-// (5, 8, 55) µA m² over the nadir Monte Carlo, ∝ σ_gyro², docs/POINTING.md "Session 14").
+// (30, 7, 60) µA m² over the nadir Monte Carlo, ∝ σ_gyro², docs/POINTING.md "Session 14").
 // m_fed × b added back: the regression sees the whole residual whatever part the filter
-// already models, so feeding the estimate back does not close a loop on it. Sampled only on clean steps of a trusted filter with the gyro
-// used in both steps, whatever the coils drive: a gate on the coil dipole selects steps by the
-// controller's answer to the very torque sampled, which biased the estimate (docs/POINTING.md
-// "Session 13").
+// already models, so feeding the estimate back does not close a loop on it. Sampled only on
+// clean steps of a trusted filter with the gyro used in both steps, whatever the coils drive:
+// a gate on the coil dipole selects steps by the controller's answer to the very torque
+// sampled, which biased the estimate (docs/POINTING.md "Session 13").
 void EstimationTask::sample_residual(const est::UkfInput<float>& in, Status s, const math::Vec3f& fed_B) {
   tm_.residual_flags = 0;
   if (!cfg_.residual_dipole) return;
