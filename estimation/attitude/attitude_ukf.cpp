@@ -20,6 +20,9 @@ bool usable_dir(const Vec3<T>& v) { return v.allFinite() && v.squaredNorm() > T(
 /// Error quaternion of a 3-element error state δq = vec(q) (Eq. 6.6): (√(1−|δq|²), δq).
 template <class T>
 Quat<T> expand(const Vec3<T>& dq) { return math::from_small_angle_error<T>(T(2) * dq); }
+/// The attitude q corrected by the error state δq (Eq. 6.6), normalised.
+template <class T>
+Quat<T> corrected(const Quat<T>& q, const Vec3<T>& dq) { return math::normalized(math::compose(expand<T>(dq), q)); }
 
 template <class T>
 Vec3<T> to_crf(const UkfConfig<T>& c, const Vec3<T>& v_B) {
@@ -298,7 +301,7 @@ void AttitudeUkf<T, kBias>::update(const UkfInput<T>& in, bool gyro_is_measureme
     }
   }
   const VecL dx = dx_mean_ + K.lazyProduct(rr);  // Eq. 6.5 (plus the a-priori error mean)
-  q_ = math::normalized(math::compose(expand<T>(dx.template head<3>()), q_));  // Eq. 6.6, step 2.11
+  q_ = corrected<T>(q_, dx.template head<3>());  // Eq. 6.6, step 2.11
   w_ += dx.template segment<3>(3);
   if constexpr (kBias) {
     bm_ += dx.template segment<3>(6);
@@ -355,7 +358,7 @@ Status AttitudeUkf<T, kBias>::step(const UkfInput<T>& in) {
   // A-priori state: the sigma mean plus the error-state mean (update() adds dx_mean_ too; with
   // the small α the weighted sum alone loses the rate to float cancellation).
   out_.value.omega_prior_BN_B = to_sbrf(cfg_, Vec3<T>(w_ + dx_mean_.template segment<3>(3)));
-  out_.value.q_prior_BN = to_sbrf(cfg_, math::normalized(math::compose(expand<T>(dx_mean_.template head<3>()), q_)));
+  out_.value.q_prior_BN = to_sbrf(cfg_, corrected<T>(q_, dx_mean_.template head<3>()));
   update(in, !gyro_prop);
   const bool ok_state = std::isfinite(q_.norm()) && finite(w_) && finite(bm_) && finite(bg_) &&
                         P_.allFinite() && std::isfinite(w_.norm());
